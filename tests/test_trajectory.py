@@ -1,0 +1,283 @@
+"""Section 13.2 and Example 13.3: the equations of motion and the gravity turn."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from gravity_turn_reference import reference_gravity_turn
+
+from rocketlib import (
+    ATM,
+    G0,
+    GravityTurnResult,
+    InfeasibleDesignError,
+    exhaust_velocity,
+    flight_path_angle_rate,
+    gravity,
+    pitchover_angle_for,
+    rkf45,
+    simulate_gravity_turn,
+)
+
+# Example 13.3 as stated in the text (rounded inputs) ...
+EXAMPLE = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
+# ... and as the chapter's program had them: m0 = 149,912 lb * 0.4536 = 68,000.08 kg,
+# d = 196.85 in = 4.99999 m and T = 1.4 m0 g0.
+_M0_PROGRAM = 149_912 * 0.4536
+PROGRAM = dict(m0=_M0_PROGRAM, thrust=1.4 * _M0_PROGRAM * G0, isp=390.0, mass_ratio=7.0,
+               diameter=196.85 * 0.0254)
+
+# The chapter's printed output of Example 13.3, each with its last printed digit.
+PRINTED = {
+    "burn_time_s": (238.776, 1e-3),
+    "max_q_atm": (0.156, 1e-3),
+    "max_q_time_min": (1.110, 1e-3),
+    "max_q_speed_kms": (0.302, 1e-3),
+    "max_q_altitude_km": (9.424, 1e-3),
+    "max_q_mach": (0.999, 1e-3),
+    "burnout_speed_kms": (5.737, 1e-3),
+    "burnout_gamma_deg": (9.154, 1e-3),
+    "burnout_altitude_km": (110.324, 1e-3),
+    "burnout_downrange_km": (318.364, 1e-3),
+    "drag_loss_kms": (0.298, 1e-3),
+    "gravity_loss_kms": (1.410, 1e-3),
+}
+
+
+def _as_printed(r):
+    """Our result in the units of the chapter's output table."""
+    return {
+        "burn_time_s": r.burnout_time,
+        "max_q_atm": r.max_q / ATM,
+        "max_q_time_min": r.max_q_time / 60,
+        "max_q_speed_kms": r.max_q_speed / 1e3,
+        "max_q_altitude_km": r.max_q_altitude / 1e3,
+        "max_q_mach": r.max_q_mach,
+        "burnout_speed_kms": r.burnout_speed / 1e3,
+        "burnout_gamma_deg": r.burnout_gamma_deg,
+        "burnout_altitude_km": r.burnout_altitude / 1e3,
+        "burnout_downrange_km": r.burnout_downrange / 1e3,
+        "drag_loss_kms": r.drag_loss / 1e3,
+        "gravity_loss_kms": r.gravity_loss / 1e3,
+    }
+
+
+def test_flight_path_angle_rate_example_in_13_2():
+    # Section 13.2: gamma = 85 deg, v = 110 m/s, h = 2 km gives dgamma/dt = -0.44 deg/s
+    assert flight_path_angle_rate(110.0, 85.0, 2e3) == pytest.approx(-0.44, abs=0.005)
+
+
+def test_flight_path_angle_rate_vanishes_at_circular_speed_and_vertical():
+    # Eq. (13.7): no turning when v^2/(R_E + h) = g, nor when flying straight up.
+    h = 200e3
+    v_circ = math.sqrt(gravity(h) * (6378e3 + h))
+    assert flight_path_angle_rate(v_circ, 10.0, h) == pytest.approx(0.0, abs=1e-12)
+    assert flight_path_angle_rate(300.0, 90.0, 1e3) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_gravity_eq_1_36():
+    # g0 / (1 + h/R_E)^2: at h = R_E gravity is a quarter of g0
+    assert gravity(0.0) == G0
+    assert gravity(6378e3) == pytest.approx(G0 / 4, rel=1e-15)
+
+
+@pytest.mark.parametrize("key", PRINTED)
+def test_rkf45_reproduces_every_printed_value_of_example_13_3(key):
+    # Chapter 13, Example 13.3 output table, with the program's own inputs: every value to
+    # half a unit of its last printed digit.
+    ours = _as_printed(simulate_gravity_turn(**PROGRAM, integrator="rkf45"))[key]
+    printed, unit = PRINTED[key]
+    assert ours == pytest.approx(printed, abs=0.5 * unit)
+
+
+def test_rkf45_with_the_rounded_inputs_of_the_text():
+    # With the example text's rounded inputs (68,000 kg, 933.91 kN, 5 m) the same program
+    # lands within a few units of the last printed digit; the altitude, the most sensitive,
+    # within 15 m of 110.324 km.
+    ours = _as_printed(simulate_gravity_turn(**EXAMPLE, integrator="rkf45"))
+    slack = {"burnout_gamma_deg": 5, "burnout_altitude_km": 15, "burnout_downrange_km": 10}
+    for key, (printed, unit) in PRINTED.items():
+        assert ours[key] == pytest.approx(printed, abs=slack.get(key, 0.5) * unit), key
+
+
+def test_text_of_example_13_3():
+    # "q_max = 15.8 kPa (0.156 atm) occurs 66.6 s into the flight at an altitude of 9.42 km
+    # and a speed of 0.302 km/s (Mach 1)"; at burnout 110.3 km and 5.737 km/s.
+    r = simulate_gravity_turn(**PROGRAM, integrator="rkf45")
+    # 15.8 kPa is the rounded 0.156 atm times 101.3 kPa; q_max itself is 15.85 kPa.
+    assert round(r.max_q / ATM, 3) * 101.3 == pytest.approx(15.8, abs=0.05)
+    assert r.max_q / 1e3 == pytest.approx(15.85, abs=0.005)
+    assert r.max_q_time == pytest.approx(66.6, abs=0.05)
+    assert r.max_q_altitude / 1e3 == pytest.approx(9.42, abs=0.005)
+    assert r.max_q_mach == pytest.approx(1.0, abs=0.05)
+    assert r.burnout_altitude / 1e3 == pytest.approx(110.3, abs=0.05)
+    # "the drag loss is much less than the gravity loss"
+    assert r.drag_loss < r.gravity_loss / 4
+
+
+@pytest.mark.parametrize("inputs", [EXAMPLE, PROGRAM], ids=["text", "program"])
+def test_adaptive_matches_the_independent_cartesian_reference(inputs):
+    # The converged solution against Newton's law integrated in Cartesian coordinates
+    # (tests/gravity_turn_reference.py) at rtol 1e-12: relative error <= 1e-6.
+    r = simulate_gravity_turn(**inputs)
+    ref = reference_gravity_turn(**inputs)
+    for key in ("burnout_time", "burnout_speed", "burnout_gamma_deg", "burnout_altitude",
+                "burnout_downrange", "drag_loss", "gravity_loss", "pitchover_time"):
+        assert getattr(r, key) == pytest.approx(ref[key], rel=1e-6), key
+
+
+def test_adaptive_max_q_is_the_maximum_of_the_continuous_solution():
+    r = simulate_gravity_turn(**EXAMPLE)
+    q = reference_gravity_turn(**EXAMPLE)["q"]
+    around = np.linspace(r.max_q_time - 3, r.max_q_time + 3, 6001)
+    q_ref = q(around)
+    assert r.max_q == pytest.approx(q_ref.max(), rel=1e-6)
+    assert r.max_q_time == pytest.approx(around[np.argmax(q_ref)], abs=2e-3)
+    assert r.max_q == pytest.approx(q(r.max_q_time)[0], rel=1e-7)
+
+
+def test_adaptive_agrees_with_the_chapter_where_the_chapter_converged():
+    # Example 13.3: the burnout speed and both losses are insensitive to the integration error
+    # of the chapter's program; the converged values agree with its printed digits.
+    ours = _as_printed(simulate_gravity_turn(**PROGRAM))
+    for key in ("burn_time_s", "burnout_speed_kms", "drag_loss_kms", "gravity_loss_kms",
+                "max_q_atm"):
+        printed, unit = PRINTED[key]
+        assert ours[key] == pytest.approx(printed, abs=0.5 * unit * 2), key
+
+
+def test_losses_close_the_rocket_equation_13_26():
+    # Eq. (13.26): v_bo = c ln n - dv_D - dv_G, an identity the integration must keep.
+    # (The chapter's rkf45 breaks it slightly on its last step: see the next tests.)
+    for integrator, rel in (("adaptive", 1e-8), ("rkf45", 2e-5)):
+        r = simulate_gravity_turn(**EXAMPLE, integrator=integrator)
+        expected = exhaust_velocity(390.0) * math.log(7.0) - r.drag_loss - r.gravity_loss
+        assert r.burnout_speed == pytest.approx(expected, rel=rel), integrator
+
+
+def test_vertical_flight_without_drag_follows_the_rocket_equation():
+    # gamma_0 = 90 deg: straight up; no drag: v = c ln(m0/m) - (gravity loss), and the
+    # flight-path angle stays 90 deg with no downrange travel.
+    r = simulate_gravity_turn(**EXAMPLE, drag_coefficient=0.0, pitchover_angle_deg=90.0)
+    assert r.drag_loss == 0.0
+    assert r.burnout_gamma_deg == pytest.approx(90.0, abs=1e-9)
+    assert abs(r.burnout_downrange) < 1e-6
+    # g falls with altitude, so the gravity loss is below g0 t_bo (section 13.4 remark:
+    # within 10 % of it below 300 km)
+    assert 0.9 * G0 * r.burnout_time < r.gravity_loss < G0 * r.burnout_time
+
+
+def test_result_arrays():
+    r = simulate_gravity_turn(**EXAMPLE)
+    assert isinstance(r, GravityTurnResult)
+    n = r.t.size
+    for name in ("speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure", "mach"):
+        assert getattr(r, name).shape == (n,), name
+    assert np.all(np.diff(r.t) > 0)
+    assert r.t[0] == 0.0 and r.t[-1] == r.burnout_time
+    assert np.all(r.altitude >= 0)
+    assert r.burnout_speed == r.speed[-1]
+    assert r.pitchover_time in r.t
+    assert not r.impacted and r.impact_time is None
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.burnout_speed = 0.0
+    assert "Drag loss" in r.summary()
+
+
+@pytest.mark.parametrize("integrator", ["adaptive", "rkf45"])
+def test_weak_liftoff_falls_back_to_the_ground(integrator):
+    # With liftoff thrust-to-weight 1.35 and the chapter's pitchover the path bends over too
+    # soon and the vehicle hits the ground before burnout: a real outcome, not bad input.
+    r = simulate_gravity_turn(**{**EXAMPLE, "thrust": 1.35 * 68_000 * G0}, integrator=integrator)
+    assert r.impacted
+    assert 0 < r.impact_time < 238.776 * 1.4 / 1.35
+    assert r.t[-1] == pytest.approx(r.impact_time)
+    assert np.all(r.altitude >= 0) and r.altitude[-1] == pytest.approx(0.0, abs=1e-6)
+    assert r.burnout_gamma_deg < 0
+    assert "fell back to the ground" in r.summary()
+
+
+def test_pitchover_angle_for_round_trip():
+    # Beyond the chapter: find gamma_0 for a burnout at the chapter's 9.154 deg, then fly it.
+    gamma0 = pitchover_angle_for(9.154, **EXAMPLE)
+    assert 89.5 < gamma0 < 90
+    r = simulate_gravity_turn(**EXAMPLE, pitchover_angle_deg=gamma0)
+    assert r.burnout_gamma_deg == pytest.approx(9.154, abs=1e-7)
+
+
+def test_pitchover_angle_for_horizontal_burnout_is_steeper_sensitive():
+    # The chapter: "the solution is very sensitive to the choice of gamma_0": a few hundredths
+    # of a degree at pitchover change the burnout angle by degrees.
+    flat = pitchover_angle_for(0.0, **EXAMPLE)
+    steep = pitchover_angle_for(20.0, **EXAMPLE)
+    assert 0 < steep - flat < 0.2
+
+
+def test_pitchover_angle_for_unreachable_target():
+    with pytest.raises(InfeasibleDesignError, match="burnout_gamma_deg = -85"):
+        pitchover_angle_for(-85.0, **EXAMPLE)
+    with pytest.raises(ValueError, match="burnout_gamma_deg must be in"):
+        pitchover_angle_for(95.0, **EXAMPLE)
+    with pytest.raises(ValueError, match="do not pass it"):
+        pitchover_angle_for(5.0, pitchover_angle_deg=89.0, **EXAMPLE)
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "message"),
+    [
+        ("m0", 0.0, "m0 must be > 0"),
+        ("m0", -1.0, "m0 must be > 0"),
+        ("m0", math.nan, "m0 must be finite"),
+        ("thrust", 0.0, "thrust must be > 0"),
+        ("thrust", 68_000 * G0, "thrust must exceed the liftoff weight"),
+        ("thrust", 0.9 * 68_000 * G0, r"thrust-to-weight 0\.9"),
+        ("isp", -390.0, "isp must be > 0"),
+        ("isp", math.inf, "isp must be finite"),
+        ("mass_ratio", 1.0, "mass_ratio must be > 1"),
+        ("diameter", 0.0, "diameter must be > 0"),
+        ("drag_coefficient", -0.1, "drag_coefficient must be >= 0"),
+        ("pitchover_altitude", 0.0, "pitchover_altitude must be > 0"),
+        ("pitchover_angle_deg", 0.0, r"pitchover_angle_deg must be in \(0, 90\]"),
+        ("pitchover_angle_deg", 90.5, r"pitchover_angle_deg must be in \(0, 90\]"),
+        ("pitchover_angle_deg", True, "pitchover_angle_deg must be a real number"),
+        ("integrator", "rk4", "integrator must be 'adaptive' or 'rkf45'"),
+    ],
+)
+def test_bad_input(name, value, message):
+    with pytest.raises(ValueError, match=message):
+        simulate_gravity_turn(**{**EXAMPLE, name: value})
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((0.0, 85.0, 2e3), "speed must be > 0"),
+        ((110.0, 95.0, 2e3), r"gamma_deg must be in \[-90, 90\]"),
+        ((110.0, 85.0, -1.0), "altitude must be >= 0"),
+        ((110.0, math.nan, 2e3), "gamma_deg must be finite"),
+    ],
+)
+def test_flight_path_angle_rate_bad_input(args, message):
+    with pytest.raises(ValueError, match=message):
+        flight_path_angle_rate(*args)
+
+
+def test_rkf45_integrates_exponential_growth():
+    # dy/dt = y from 0 to 1, exact solution e^t: every accepted point to the chapter's
+    # tolerance but the last. The chapter's routine shortens the last step to land on t_f
+    # only after evaluating its stages with the longer step, so the end point is off by a
+    # few parts in 1e4. We keep that quirk: the printed Example 13.3 values depend on it.
+    t, y = rkf45(lambda t, y: y, (0.0, 1.0), [1.0])
+    assert t[0] == 0.0 and t[-1] == 1.0
+    assert y[:-1, 0] == pytest.approx(np.exp(t[:-1]), rel=1e-7)
+    assert 1e-5 < abs(y[-1, 0] / math.e - 1) < 1e-3
+
+
+def test_rkf45_stop_and_bad_span():
+    t, y = rkf45(lambda t, y: [1.0], (0.0, 10.0), [0.0], stop=lambda t, y: y[0] > 2.0)
+    assert 2.0 < y[-1, 0] < 10.0 and t[-1] < 10.0
+    with pytest.raises(ValueError, match="t_span"):
+        rkf45(lambda t, y: y, (1.0, 1.0), [1.0])
+    with pytest.raises(ValueError, match="tol must be > 0"):
+        rkf45(lambda t, y: y, (0.0, 1.0), [1.0], tol=0.0)
