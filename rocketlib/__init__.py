@@ -5,7 +5,7 @@ angles in degrees only where a name ends in ``_deg``.
 """
 
 from rocketlib._validation import InfeasibleDesignError
-from rocketlib.atmosphere import density, mach_number, speed_of_sound
+from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
 from rocketlib.performance import (
@@ -66,6 +66,7 @@ __all__ = [
     "mass_flow_rate",
     "mass_ratio",
     "optimal_staging",
+    "pressure",
     "pitchover_angle_for",
     "propellant_fraction",
     "restricted_staging",

@@ -88,6 +88,26 @@ def speed_of_sound(altitude, geopotential=False):
     return float(a) if a.ndim == 0 else a
 
 
+def pressure(altitude):
+    """Static pressure of the standard atmosphere, held constant outside its range.
+
+    Parameters
+    ----------
+    altitude : float or array_like
+        Geometric altitude h [m]; values outside [-5004, 81020] m are clipped
+        to that range (above it the pressure is below 1 Pa, so for the thrust
+        of Eq. (13.16) this is as good as vacuum).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Pressure p_a [Pa], shaped like ``altitude``.
+    """
+    h = np.clip(_finite_array("altitude", altitude), ISA_MIN_ALTITUDE, ISA_MAX_ALTITUDE)
+    p = ambiance.Atmosphere(np.atleast_1d(h).ravel()).pressure.reshape(h.shape)
+    return float(p) if p.ndim == 0 else p
+
+
 def mach_number(speed, altitude, geopotential=False):
     """Mach number v / a with a from :func:`speed_of_sound`.
 
