@@ -2,7 +2,7 @@
 
 import pytest
 
-from rocketlib.tables import table
+from rocketlib.tables import printed_vs_ours, rounded, table
 
 
 def test_markdown_and_text():
@@ -16,3 +16,19 @@ def test_markdown_and_text():
 def test_ragged_rows_rejected():
     with pytest.raises(ValueError, match=r"rows\[0\] must have 2 cells"):
         table(["a", "b"], [["1"]])
+
+
+def test_printed_vs_ours_judges_to_the_last_printed_digit():
+    # Example 13.5: 7.928 km/s printed, 7.92850 km/s exact -> off by half a unit and more
+    t = printed_vs_ours([
+        ("v_bo [km/s]", "7.928", 7.928502, ".4f"),
+        ("m_E)1 [kg]", "18,948", 18_947.9055, ",.0f"),
+        ("m_p)1 [kg]", "131,990", 131_986.84, ",.0f", 10),
+    ])
+    assert [row[3] for row in t.rows] == ["off by +0.0005", "agrees", "agrees"]
+    assert t.rows[1][2] == "18,948"
+
+
+def test_rounded_keeps_ten_significant_digits():
+    assert rounded(5657.237606560632) == 5657.237607
+    assert rounded(2 / 3, 3) == 0.667
