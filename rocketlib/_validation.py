@@ -124,3 +124,10 @@ def require_nonnegative_values(name: str, value):
     if np.any(array < 0):
         raise ValueError(f"{name} must be >= 0 everywhere, got {_fmt(value)}")
     return array
+
+
+def frozen_array(values) -> np.ndarray:
+    """Return ``values`` as a read-only float array, so a frozen result stays frozen."""
+    array = np.array(values, dtype=float)
+    array.flags.writeable = False
+    return array

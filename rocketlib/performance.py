@@ -16,6 +16,10 @@ altitude and speed (Eqs. b, e, f) and the time and height of apogee (Eqs. h, i).
 chains them, with the initial speed and altitude of each burn added, for a
 rocket that drops its stages and may coast between them (cf. Problem 13.1).
 
+:func:`round_trip_vehicle` applies the rocket equation to both legs of a trip
+on which a payload is delivered and left behind, to size a reusable vehicle
+fuelled once for the round trip (cf. Problem 13.3).
+
 SI units throughout (kg, m, s, m/s, kg/s); specific impulse in s.
 """
 
@@ -29,6 +33,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rocketlib._validation import (
+    InfeasibleDesignError,
+    frozen_array,
     require_greater,
     require_less,
     require_nonnegative,
@@ -195,8 +201,8 @@ class SoundingRocketResult:
 def sounding_rocket(m0, mf, mdot, isp):
     """Burnout and apogee of a vertical sounding rocket, Example 13.1.
 
-    Drag and the variation of gravity with altitude are neglected and the
-    propellant flows at a constant rate. Evaluates Example 13.1's closed forms:
+    There is no drag, gravity keeps its sea-level value g0 at every height, and
+    the propellant flows at a constant rate. Evaluates Example 13.1's closed forms:
     burnout time (b), altitude (e) and speed (f); apogee time (h) and altitude
     (i), the latter in its correct form
 
@@ -272,12 +278,6 @@ class SoundingStage:
     def loaded_mass(self) -> float:
         """Propellant plus empty mass of the stage [kg]."""
         return self.propellant_mass + self.empty_mass
-
-
-def _frozen(values) -> np.ndarray:
-    array = np.array(values, dtype=float)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -447,12 +447,103 @@ def staged_sounding_rocket(stages, payload_mass, coast_times=()):
     ignition_t, ignition_h, ignition_v = zip(*ignition, strict=True)
     burnout_t, burnout_h, burnout_v = zip(*burnout, strict=True)
     return StagedSoundingResult(
-        ignition_times=_frozen(ignition_t),
-        ignition_altitudes=_frozen(ignition_h),
-        ignition_speeds=_frozen(ignition_v),
-        burnout_times=_frozen(burnout_t),
-        burnout_altitudes=_frozen(burnout_h),
-        burnout_speeds=_frozen(burnout_v),
+        ignition_times=frozen_array(ignition_t),
+        ignition_altitudes=frozen_array(ignition_h),
+        ignition_speeds=frozen_array(ignition_v),
+        burnout_times=frozen_array(burnout_t),
+        burnout_altitudes=frozen_array(burnout_h),
+        burnout_speeds=frozen_array(burnout_v),
         max_altitude=h_max,
         max_altitude_time=t_max,
+    )
+
+
+@dataclass(frozen=True)
+class RoundTripResult:
+    """A reusable vehicle that carries a payload out, leaves it there and flies back empty.
+
+    Attributes
+    ----------
+    empty_mass : float
+        Empty mass m_E of the vehicle [kg].
+    outbound_propellant : float
+        Propellant burned on the outbound leg, with the payload aboard [kg].
+    return_propellant : float
+        Propellant burned on the return leg, without the payload [kg].
+    initial_mass : float
+        Fuelled vehicle with the payload at departure [kg].
+    outbound_mass_ratio, return_mass_ratio : float
+        Mass ratios n = exp(dv / (Isp g0)) of the two legs, Eq. (13.29) [-].
+    """
+
+    empty_mass: float
+    outbound_propellant: float
+    return_propellant: float
+    initial_mass: float
+    outbound_mass_ratio: float
+    return_mass_ratio: float
+
+
+def round_trip_vehicle(delta_v_out, delta_v_back, isp, payload_mass, propellant_ratio):
+    """Size a vehicle that delivers a payload and returns, Eq. (13.29) on each leg.
+
+    The vehicle is fuelled for the whole trip at the start (cf. Problem 13.3, a
+    tug refuelled in low orbit). Outbound it carries the payload and the
+    return propellant ``m_p2``; it leaves the payload at the destination and
+    flies back with its empty mass ``m_E``. With the mass ratios
+    ``n1 = exp(dv_out / c)``, ``n2 = exp(dv_back / c)`` (Eq. 13.29) and the
+    outbound propellant ``m_p1 = k m_p2``:
+
+    * return leg: ``m_E + m_p2 = n2 m_E``, so ``m_p2 = (n2 - 1) m_E``;
+    * outbound leg: ``m_E + m_p1 + m_p2 + m_PL = n1 (m_E + m_p2 + m_PL)``,
+
+    which give ``m_E = (n1 - 1) m_PL / (1 + (k + 1)(n2 - 1) - n1 n2)``.
+
+    Parameters
+    ----------
+    delta_v_out : float
+        Delta-v of the outbound leg, > 0 [m/s].
+    delta_v_back : float
+        Delta-v of the return leg, > 0 [m/s].
+    isp : float
+        Specific impulse, > 0 [s].
+    payload_mass : float
+        Payload delivered and left at the destination, > 0 [kg].
+    propellant_ratio : float
+        k = outbound propellant over return propellant, > 0 [-].
+
+    Returns
+    -------
+    RoundTripResult
+        Empty mass, propellant of each leg and departure mass [kg].
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If ``propellant_ratio`` is at most ``n2 (n1 - 1) / (n2 - 1)``: with so
+        little outbound propellant no vehicle, however heavy, takes the payload
+        out and still has the propellant to come back.
+    """
+    dv_out = require_positive("delta_v_out", delta_v_out)
+    dv_back = require_positive("delta_v_back", delta_v_back)
+    c = exhaust_velocity(isp)
+    m_pl = require_positive("payload_mass", payload_mass)
+    k = require_positive("propellant_ratio", propellant_ratio)
+    n1, n2 = math.exp(dv_out / c), math.exp(dv_back / c)
+    k_min = n2 * (n1 - 1) / (n2 - 1)
+    if not k > k_min:
+        raise InfeasibleDesignError(
+            f"propellant_ratio must be > {k_min:.6g} = n2 (n1 - 1)/(n2 - 1) for these legs "
+            f"(mass ratios n1 = {n1:.6g}, n2 = {n2:.6g}); with less outbound propellant the "
+            f"payload cannot be taken out, got {k}"
+        )
+    m_e = (n1 - 1) * m_pl / ((n2 - 1) * (k - k_min))
+    m_p2 = (n2 - 1) * m_e
+    return RoundTripResult(
+        empty_mass=m_e,
+        outbound_propellant=k * m_p2,
+        return_propellant=m_p2,
+        initial_mass=m_e + (k + 1) * m_p2 + m_pl,
+        outbound_mass_ratio=n1,
+        return_mass_ratio=n2,
     )

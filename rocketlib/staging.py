@@ -12,7 +12,7 @@ Three ratios describe a stage (Eqs. 13.33-13.38): the payload ratio
 and the mass ratio ``n = (1 + lambda) / (eps + lambda)``.
 
 Restricted staging (Section 13.5)
-    All stages are similar: the same Isp, the same structural ratio and the same
+    All stages are similar: they share one Isp, one structural ratio and one
     payload ratio. For an overall payload fraction ``pi = m_PL / m0`` the common
     payload ratio is ``pi**(1/N) / (1 - pi**(1/N))``, the common mass ratio
     ``1 / (pi**(1/N) (1 - eps) + eps)`` and the burnout speed
@@ -30,6 +30,13 @@ Optimal staging (Section 13.6)
     the top of the stack down (Eq. 13.88), and the empty and propellant masses
     from Eqs. (13.89)-(13.90). Eq. (13.93) confirms a minimum.
 
+Stages of given masses
+    For a vehicle whose stages are already sized, each :class:`Stage` with its
+    own propellant mass, empty mass and Isp, :func:`staged_delta_v` gives the
+    field-free speed ``sum_i c_i ln(m0)_i / mf)_i)`` with a given payload, and
+    :func:`payload_for_delta_v` the payload that reaches a required delta-v
+    (cf. Problem 13.2). :func:`payload_ratio` inverts Eq. (13.38) for one stage.
+
 All quantities are SI: masses in kg, speeds in m/s, specific impulse in s, and
 the Lagrange multiplier eta in s/m (the chapter quotes eta in s/km).
 """
@@ -45,12 +52,15 @@ from scipy.optimize import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     as_float_array,
+    frozen_array,
     require_int_at_least,
     require_nonnegative,
     require_open_unit,
     require_positive,
+    require_real,
 )
 from rocketlib.constants import G0
+from rocketlib.thrust import exhaust_velocity
 
 _LOG_MAX_FLOAT = math.log(np.finfo(float).max)
 _RTOL = 4 * np.finfo(float).eps  # the tightest relative tolerance brentq accepts
@@ -60,21 +70,13 @@ __all__ = [
     "RestrictedStagingResult",
     "burnout_velocity_limit",
     "mass_ratio",
+    "Stage",
     "optimal_staging",
+    "payload_for_delta_v",
+    "payload_ratio",
     "restricted_staging",
+    "staged_delta_v",
 ]
-
-
-def _exhaust_velocity(isp):
-    """Exhaust velocity c = Isp g0 [m/s] for a specific impulse [s] (Eq. 13.21)."""
-    return isp * G0
-
-
-def _frozen(array):
-    """Return ``array`` as a read-only float array, so a frozen result stays frozen."""
-    array = np.array(array, dtype=float)
-    array.flags.writeable = False
-    return array
 
 
 def _table(header, rows):
@@ -111,6 +113,35 @@ def mass_ratio(payload_ratio, structural_ratio):
     return (1 + lam) / (eps + lam)
 
 
+def payload_ratio(mass_ratio, structural_ratio):
+    """Payload ratio of a stage from its mass and structural ratios, Eq. (13.38) inverted.
+
+    ``lambda = (1 - eps n) / (n - 1)``: the payload ratio at which a stage of
+    structural ratio eps has the mass ratio n (and so, by Eq. 13.39, the
+    burnout speed ``Isp g0 ln n``).
+
+    Parameters
+    ----------
+    mass_ratio : float
+        Mass ratio n of the stage, in (1, 1/eps) [-]; at n = 1/eps the stage
+        carries no payload.
+    structural_ratio : float
+        Structural ratio eps = m_E / (m_E + m_p), Eq. (13.34); in (0, 1) [-].
+
+    Returns
+    -------
+    float
+        The payload ratio lambda = m_PL / (m_E + m_p) >= 0 [-].
+    """
+    eps = require_open_unit("structural_ratio", structural_ratio)
+    n = require_real("mass_ratio", mass_ratio)
+    if not 1 < n <= 1 / eps:
+        raise ValueError(
+            f"mass_ratio must be in (1, 1/structural_ratio] = (1, {1 / eps:.6g}], got {n}"
+        )
+    return (1 - eps * n) / (n - 1)
+
+
 def burnout_velocity_limit(isp, structural_ratio, payload_fraction):
     """Burnout speed of infinitely many similar stages, Eq. (13.61).
 
@@ -134,7 +165,7 @@ def burnout_velocity_limit(isp, structural_ratio, payload_fraction):
     isp = require_positive("isp", isp)
     eps = require_open_unit("structural_ratio", structural_ratio)
     pi_pl = require_open_unit("payload_fraction", payload_fraction)
-    return _exhaust_velocity(isp) * (1 - eps) * math.log(1 / pi_pl)
+    return exhaust_velocity(isp) * (1 - eps) * math.log(1 / pi_pl)
 
 
 @dataclass(frozen=True, eq=False)
@@ -208,8 +239,8 @@ class RestrictedStagingResult:
 def restricted_staging(n_stages, isp, structural_ratio, payload_fraction, payload_mass):
     """Burnout speed and stage masses of N similar stages, Eqs. (13.40)-(13.59).
 
-    Every stage has the same specific impulse, structural ratio and payload
-    ratio. Writing ``p = pi_PL**(1/N)``, stage i (stage 1 at the bottom) starts
+    All N stages share one specific impulse, one structural ratio and one
+    payload ratio. Writing ``p = pi_PL**(1/N)``, stage i (stage 1 at the bottom) starts
     with ``m0)_i = m_PL / p**(N - i + 1)``; the stage itself (everything but the
     stages above and the payload) is ``m0)_i - m0)_(i+1) = (1 - p) m0)_i``, of
     which the fraction eps is empty mass and 1 - eps propellant. This is the
@@ -248,7 +279,7 @@ def restricted_staging(n_stages, isp, structural_ratio, payload_fraction, payloa
     lam = p / one_minus_p
     # n = 1 / (p (1 - eps) + eps) = 1 / (1 - (1 - p)(1 - eps)); log1p keeps ln n accurate.
     log_n = -math.log1p(-one_minus_p * (1 - eps))
-    v_bo = _exhaust_velocity(isp) * n * log_n
+    v_bo = exhaust_velocity(isp) * n * log_n
 
     levels = np.arange(n, 0, -1)  # N - i + 1 for i = 1..N
     initial = m_pl * np.exp(-levels * log_p)
@@ -262,9 +293,9 @@ def restricted_staging(n_stages, isp, structural_ratio, payload_fraction, payloa
         burnout_velocity=v_bo,
         mass_ratio=math.exp(log_n),
         payload_ratio=lam,
-        initial_masses=_frozen(initial),
-        empty_masses=_frozen(eps * stage),
-        propellant_masses=_frozen((1 - eps) * stage),
+        initial_masses=frozen_array(initial),
+        empty_masses=frozen_array(eps * stage),
+        propellant_masses=frozen_array((1 - eps) * stage),
         total_mass=total,
     )
 
@@ -406,7 +437,7 @@ def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):
     m_pl = require_positive("payload_mass", payload_mass)
 
     with np.errstate(over="ignore"):
-        c = _exhaust_velocity(isp)
+        c = isp * G0  # Eq. (13.21), per stage
         v_max = float(np.sum(c * np.log(1 / eps)))
     if not math.isfinite(v_max):
         raise ValueError(f"isp must give finite exhaust velocities, got {isp.tolist()}")
@@ -466,16 +497,124 @@ def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):
     return OptimalStagingResult(
         burnout_velocity=v_bo,
         payload_mass=m_pl,
-        isp=_frozen(isp),
-        structural_ratio=_frozen(eps),
+        isp=frozen_array(isp),
+        structural_ratio=frozen_array(eps),
         eta=float(eta),
-        mass_ratios=_frozen(n),
-        step_masses=_frozen(step),
-        empty_masses=_frozen(empty),
-        propellant_masses=_frozen(step - empty),  # Eq. (13.90)
-        initial_masses=_frozen(above),
-        payload_ratios=_frozen(above_next / step),
+        mass_ratios=frozen_array(n),
+        step_masses=frozen_array(step),
+        empty_masses=frozen_array(empty),
+        propellant_masses=frozen_array(step - empty),  # Eq. (13.90)
+        initial_masses=frozen_array(above),
+        payload_ratios=frozen_array(above_next / step),
         total_mass=total,
         payload_fraction=m_pl / total,
-        second_order=_frozen(second_order),
+        second_order=frozen_array(second_order),
     )
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One stage of a tandem-stacked vehicle, given by its masses (Fig. 13.5).
+
+    Attributes
+    ----------
+    propellant_mass : float
+        Propellant m_p burned by the stage, > 0 [kg].
+    empty_mass : float
+        Empty mass m_E, dropped when the stage burns out, > 0 [kg].
+    isp : float
+        Specific impulse, > 0 [s].
+    """
+
+    propellant_mass: float
+    empty_mass: float
+    isp: float
+
+    def __post_init__(self):
+        for name in ("propellant_mass", "empty_mass", "isp"):
+            object.__setattr__(self, name, require_positive(name, getattr(self, name)))
+
+
+def _validated_stages(stages):
+    if isinstance(stages, Stage) or not isinstance(stages, list | tuple) or not stages:
+        raise ValueError(f"stages must be a non-empty sequence of Stage, got {stages!r}")
+    for i, stage in enumerate(stages):
+        if not isinstance(stage, Stage):
+            raise ValueError(f"stages[{i}] must be a Stage, got {stage!r}")
+    return stages
+
+
+def _staged_delta_v(stages, m_pl):
+    """Sum of c_i ln(m0_i / mf_i) from the top stage down, Eqs. (13.28), (13.80)."""
+    total, above = 0.0, m_pl
+    for stage in reversed(stages):
+        burnout = above + stage.empty_mass
+        total += exhaust_velocity(stage.isp) * math.log1p(stage.propellant_mass / burnout)
+        above = burnout + stage.propellant_mass
+    return total
+
+
+def staged_delta_v(stages, payload_mass):
+    """Field-free speed gain of a tandem vehicle with given stages, Eqs. (13.28) and (13.80).
+
+    Stage 1 burns with the whole vehicle and drops its empty mass at burnout;
+    then stage 2 burns, and so on. Each stage adds the rocket-equation speed
+    ``c_i ln(m0)_i / mf)_i)``, where ``m0)_i`` is the stage with everything above
+    it and ``mf)_i = m0)_i - m_p)_i``; the sum is the burnout speed of the
+    payload, Eq. (13.80) for any number of stages (no drag or gravity loss).
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+        The stages in firing order, stage 1 (bottom) first; at least one.
+    payload_mass : float
+        Mass carried above the last stage, >= 0 [kg].
+
+    Returns
+    -------
+    float
+        The total velocity increment [m/s].
+    """
+    stages = _validated_stages(stages)
+    m_pl = require_nonnegative("payload_mass", payload_mass)
+    return _staged_delta_v(stages, m_pl)
+
+
+def payload_for_delta_v(delta_v, stages):
+    """The payload mass with which given stages reach a required delta-v, Eq. (13.80) solved.
+
+    :func:`staged_delta_v` falls steadily as the payload grows (every stage's
+    mass ratio falls) and tends to zero; the payload that makes it equal to
+    ``delta_v`` is found with a bracketed root finder (Brent's method).
+
+    Parameters
+    ----------
+    delta_v : float
+        Required field-free velocity increment, > 0 [m/s] (for a launch, the
+        orbit speed plus losses less the earth's rotation: see
+        :func:`rocketlib.orbits.launch_delta_v`).
+    stages : sequence of Stage
+        The stages in firing order, stage 1 (bottom) first; at least one.
+
+    Returns
+    -------
+    float
+        The payload mass m_PL [kg], > 0.
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If even with no payload the stages give no more than ``delta_v``
+        (the message gives that zero-payload delta-v).
+    """
+    dv = require_positive("delta_v", delta_v)
+    stages = _validated_stages(stages)
+    dv_max = _staged_delta_v(stages, 0.0)
+    if dv_max <= dv:
+        raise InfeasibleDesignError(
+            f"delta_v must be < {dv_max:.3f} m/s, what these stages give with no payload "
+            f"at all, got {dv}"
+        )
+    # dv(m) < sum_i c_i m_p)_i / m for payload m, so dv(high) < dv once high exceeds that bound.
+    high = sum(exhaust_velocity(s.isp) * s.propellant_mass for s in stages) / dv
+    return brentq(lambda m: _staged_delta_v(stages, m) - dv, 0.0, high, xtol=1e-9, rtol=_RTOL)

@@ -1,0 +1,406 @@
+"""The exercise registry and its self-check.
+
+For every exercise the right answer is worked out here independently of the
+library's solution (a hand formula, a brute-force search or the independent
+Cartesian gravity-turn integrator), or taken from the chapter where its printed
+answer agrees with ours. check() must accept it, reject a wrong one, and hint
+when the right number is given in the wrong unit.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from gravity_turn_reference import reference_gravity_turn
+from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
+
+from rocketlib.exercises import EXERCISES, UNITS, CheckResult, Exercise, Part, PartCheck, check
+
+G0, R_E, ATM = 9.81, 6378e3, 101325.0
+EXAMPLE_13_3 = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
+
+
+# ---------------------------------------------------------------------------------------------
+# Independent answers
+# ---------------------------------------------------------------------------------------------
+
+
+def _p13_1():
+    # Numerical integration of dv/dt = c mdot / m - g0, dh/dt = v for each burn, with the
+    # stage dropped at burnout and a free 3 s coast in between; then the coast to apogee.
+    def burn(h, v, m, c, mdot, duration):
+        sol = solve_ivp(lambda t, y: [y[1], c * mdot / (m - mdot * t) - G0], (0, duration),
+                        [h, v], method="DOP853", rtol=1e-12, atol=1e-9)
+        return sol.y[:, -1]
+
+    h, v = burn(0.0, 0.0, 850.0, 230 * G0, 30.0, 15.0)  # 600 + 150 + 100 kg; 450 kg at 30 kg/s
+    h, v = h + 3 * v - 0.5 * G0 * 9, v - 3 * G0
+    h, v = burn(h, v, 250.0, 240 * G0, 5.0, 20.0)  # stage 1 (150 kg) dropped
+    return {"burnout_speed": v, "max_altitude": h + v**2 / (2 * G0)}
+
+
+def _two_stage_payload(dv):
+    """Problem 13.2's vehicle: payload for a delta-v, by bisection on the written-out equation."""
+    def speed(m):
+        return 290 * G0 * math.log((1_680e3 + m) / (780e3 + m)) + 450 * G0 * math.log(
+            (630e3 + m) / (30e3 + m)
+        )
+
+    low, high = 0.0, 1e7
+    for _ in range(200):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if speed(mid) > dv else (low, mid)
+    return low
+
+
+def _launch_dv(latitude_deg):
+    return (math.sqrt(398_600e9 / 6678e3)
+            - 7.292115e-5 * 6378e3 * math.cos(math.radians(latitude_deg)) + 2e3)
+
+
+def _optimal_two_stage(isp, eps, v, m_pl):
+    """Brute force: minimise m0 over ln n1 with n2 from Eq. (13.81), masses from Eq. (13.75)."""
+    c1, c2 = isp[0] * G0, isp[1] * G0
+    e1, e2 = eps
+
+    def masses(u1):
+        n1, n2 = math.exp(u1), math.exp((v - c1 * u1) / c2)
+        m2 = (n2 - 1) / (1 - n2 * e2) * m_pl
+        m1 = (n1 - 1) / (1 - n1 * e1) * (m2 + m_pl)
+        return m1, m2, n1
+
+    low = max(0.0, (v - c2 * math.log(1 / e2)) / c1) + 1e-9
+    high = min(math.log(1 / e1), v / c1) - 1e-9
+    best = minimize_scalar(lambda u: sum(masses(u)[:2]), bounds=(low, high), method="bounded",
+                           options={"xatol": 1e-12})
+    m1, m2, n1 = masses(best.x)
+    return {"total_mass": m1 + m2 + m_pl, "n1": n1, "step_mass_1": m1}
+
+
+def _restricted_speed(n, isp, eps, pi):
+    return isp * G0 * n * math.log(1 / (pi ** (1 / n) * (1 - eps) + eps))  # Eq. (13.59)
+
+
+def _reference_max_q(**kwargs):
+    r = reference_gravity_turn(**kwargs)
+    t = np.linspace(0, r["burnout_time"], 4001)
+    q = r["q"](t)
+    k = int(np.argmax(q))
+    fine = np.linspace(t[max(k - 1, 0)], t[min(k + 1, t.size - 1)], 401)
+    return float(np.max(r["q"](fine)))
+
+
+def _pitchover_for_horizontal_burnout():
+    # secant iteration on the Cartesian reference integrator
+    def gamma(g0):
+        return reference_gravity_turn(**EXAMPLE_13_3, pitchover_angle_deg=g0)["burnout_gamma_deg"]
+
+    a, b = 89.81, 89.82
+    fa, fb = gamma(a), gamma(b)
+    for _ in range(30):
+        a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
+        fb = gamma(b)
+        if abs(b - a) < 1e-10:
+            break
+    return b
+
+
+def _independent(exercise_id):
+    g50 = G0 / (1 + 50e3 / R_E) ** 2
+    if exercise_id == "P13.1":
+        return _p13_1()
+    if exercise_id == "P13.2":
+        return {"payload_mass": _two_stage_payload(_launch_dv(28.5))}
+    if exercise_id == "P13.3":
+        # m_E = m_PL / (4 - n), see test_problems.py
+        return {"empty_mass": 3500 / (4 - math.exp(4.22e3 / (450 * G0)))}
+    if exercise_id == "P13.4":
+        # printed: n = 2.04, delta-v = 6.50 km/s; the masses by Eqs. (13.54), (13.57), (13.58)
+        pi, eps = 10 / 150, 20 / 140
+        p = pi ** (1 / 3)
+        m0 = [150e3, 10e3 / p**2, 10e3 / p]
+        answers = {"n": 2.04, "delta_v": 6.50e3}
+        for i in range(3):
+            step = m0[i] * (1 - p)
+            answers[f"m0_{i + 1}"] = m0[i]
+            answers[f"m_E{i + 1}"] = eps * step
+            answers[f"m_p{i + 1}"] = (1 - eps) * step
+        return answers
+    if exercise_id == "P13.5":
+        return {"z_max": 5.828, "z_local_max": 0.1716, "z_min": 0.0}  # printed, and right
+    if exercise_id == "P13.6":
+        return {"total_mass": _optimal_two_stage((300, 235), (0.2, 0.3), 6.2e3, 10)["total_mass"]}
+    if exercise_id == "E13.2.1":
+        g = G0 / (1 + 5e3 / R_E) ** 2
+        rate = -(g - 250**2 / (R_E + 5e3)) * math.cos(math.radians(80)) / 250
+        return {"gamma_rate": math.degrees(rate)}
+    if exercise_id == "E13.2.2":
+        return {"speed": math.sqrt(G0 * R_E**2 / (R_E + 250e3))}
+    if exercise_id == "E13.2.3":
+        # (g - v^2/r) cos(gamma) / v = k  ->  v^2/r + (k / cos gamma) v - g = 0
+        r, k = R_E + 50e3, math.radians(0.1) / math.cos(math.radians(30))
+        return {"speed": r * (-k + math.sqrt(k * k + 4 * g50 / r)) / 2}
+    if exercise_id == "E13.3.1":
+        return {"c_sea_level": 2800 + (70e3 - ATM) * 1.2 / 250, "c_vacuum": 2800 + 70e3 * 1.2 / 250}
+    if exercise_id == "E13.3.2":
+        return {"isp": 1.8e6 / (540 * G0), "burn_time": 97_200 / 540}
+    if exercise_id == "E13.3.3":
+        return {"thrust_gain": ATM * 1.2}
+    if exercise_id == "E13.4.1":
+        n = math.exp(3.2e3 / (320 * G0))
+        return {"propellant_fraction": 1 - 1 / n, "burn_time": (n - 1) / n * 320 / 0.8}
+    if exercise_id == "E13.4.2":
+        return {"pitchover_angle": _pitchover_for_horizontal_burnout()}
+    if exercise_id == "E13.4.3":
+        h = [reference_gravity_turn(**EXAMPLE_13_3, pitchover_angle_deg=g)["burnout_altitude"]
+             for g in (89.85, 89.84)]
+        return {"altitude_change": h[1] - h[0]}
+    if exercise_id == "E13.4.4":
+        steep = reference_gravity_turn(**EXAMPLE_13_3, pitchover_angle_deg=89.90)
+        return {"burnout_altitude": steep["burnout_altitude"],
+                "max_q": _reference_max_q(**EXAMPLE_13_3, pitchover_angle_deg=89.80)}
+    if exercise_id == "E13.4.5":
+        return {"payload_gain": _two_stage_payload(_launch_dv(5.2))
+                - _two_stage_payload(_launch_dv(28.5))}
+    if exercise_id == "E13.5.1":
+        n = 1
+        while _restricted_speed(n + 1, 300, 0.1, 0.02) >= 1.01 * _restricted_speed(n, 300, 0.1,
+                                                                                    0.02):
+            n += 1
+        return {"n_stages": n}
+    if exercise_id == "E13.5.2":
+        return {"isp": 9.3e3 / (G0 * math.log(1 / (0.02 * 0.92 + 0.08)))}  # Eq. (13.43)
+    if exercise_id == "E13.5.3":
+        n = math.exp(1.5)
+        return {"payload_ratio": (1 - 0.1 * n) / (n - 1)}  # Eq. (13.38) solved for lambda
+    if exercise_id == "E13.5.4":
+        n = next(n for n in range(1, 50) if _restricted_speed(n, 400, 0.1, 0.02) >= 12e3)
+        return {"n_stages": n, "speed_limit": 400 * G0 * 0.9 * math.log(50)}
+    if exercise_id == "E13.5.5":
+        return {"payload_fraction": math.exp(-9e3 / (330 * G0 * 0.9))}
+    if exercise_id == "E13.6.1":
+        r = _optimal_two_stage((300, 450), (0.10, 0.15), 9e3, 5000)
+        return {"total_mass": r["total_mass"], "n1": r["n1"]}
+    if exercise_id == "E13.6.2":
+        r = _optimal_two_stage((450, 300), (0.15, 0.10), 9e3, 5000)
+        return {"total_mass": r["total_mass"], "step_mass_1": r["step_mass_1"]}
+    if exercise_id == "E13.6.3":
+        # x = cos t, y = sin t: f = cos t - cos^3 t, stationary at cos t = 1/sqrt 3 (max);
+        # y^2 + 2 eta x = 0 there (Eq. 13.66), eta = -(2/3) / (2/sqrt 3) = -1/sqrt 3
+        return {"f_max": 2 / (3 * math.sqrt(3)), "f_min": -2 / (3 * math.sqrt(3)),
+                "eta": -1 / math.sqrt(3)}
+    raise KeyError(exercise_id)
+
+
+IDS = list(EXERCISES)
+_CACHE = {}
+
+
+def independent(exercise_id):
+    if exercise_id not in _CACHE:
+        _CACHE[exercise_id] = _independent(exercise_id)
+    return _CACHE[exercise_id]
+
+
+def _wrong(part, value):
+    if part.integer:
+        return value + 1
+    if part.abs_tol:
+        return value + 7 * part.abs_tol
+    return value * 1.13
+
+
+# ---------------------------------------------------------------------------------------------
+# Every exercise: right, wrong, wrong unit
+# ---------------------------------------------------------------------------------------------
+
+
+def test_the_exercise_set():
+    sections = [e.section for e in EXERCISES.values()]
+    assert {f"P13.{k}" for k in range(1, 7)} <= set(EXERCISES)
+    for section in ("13.2", "13.3", "13.4", "13.5", "13.6"):
+        ours = [e for e in EXERCISES.values() if e.section == section and e.id.startswith("E")]
+        assert len(ours) >= 2, section
+    assert sorted(sections) == sections  # in course order
+    figures = {e.figure for e in EXERCISES.values()} - {None}
+    assert figures == {"Fig. 13.3", "Fig. 13.4", "Fig. 13.8"}
+    for e in EXERCISES.values():
+        assert isinstance(e, Exercise) and all(isinstance(p, Part) for p in e.parts)
+        assert e.title and "\n" not in e.title and len(e.title) < 90
+        assert e.question.endswith((".", "?", ")"))
+        assert len(set(e.part_names)) == len(e.parts)
+        assert (e.printed is not None) == (e.id.startswith("P") and e.id != "P13.1")
+        for p in e.parts:
+            assert p.unit in UNITS or p.unit == ""
+            assert UNITS.get(p.unit, ("", 1.0))[1] == 1.0  # expected in the SI unit
+            assert (p.rel_tol > 0) != (p.abs_tol > 0) or p.integer
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_right_answer_is_accepted(exercise_id):
+    answers = independent(exercise_id)
+    assert set(answers) == set(EXERCISES[exercise_id].part_names)
+    result = check(exercise_id, answers)
+    assert isinstance(result, CheckResult)
+    assert result.correct, str(result)
+    assert result.unchecked == ()
+    for verdict in result.parts:
+        assert isinstance(verdict, PartCheck)
+        assert verdict.message.startswith("Correct")
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_wrong_answer_is_rejected_without_revealing_the_answer(exercise_id):
+    exercise = EXERCISES[exercise_id]
+    answers = independent(exercise_id)
+    for part in exercise.parts:
+        result = check(exercise_id, {part.name: _wrong(part, answers[part.name])})
+        assert not result.correct
+        text = str(result) + result._repr_markdown_()
+        assert "Not yet" in text or "Close" in text
+        if not part.integer and answers[part.name] != 0:
+            for shown in (f"{answers[part.name]:.3g}", f"{answers[part.name]:.4g}",
+                          f"{answers[part.name]:,.0f}"):
+                if len(shown.strip("-0.")) > 1:
+                    assert shown not in text, (shown, text)
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_wrong_unit_gets_a_hint(exercise_id):
+    exercise = EXERCISES[exercise_id]
+    answers = independent(exercise_id)
+    hinted = 0
+    for part in exercise.parts:
+        if not part.unit:
+            # a pure number given with a unit is not accepted, and says why
+            result = check(exercise_id, {part.name: (answers[part.name], "km")})
+            assert not result.correct and "pure number" in str(result)
+            continue
+        dimension = UNITS[part.unit][0]
+        for other, (d, size) in UNITS.items():
+            if d != dimension or other == part.unit:
+                continue
+            value = answers[part.name] / size  # the right number, in the other unit
+            result = check(exercise_id, {part.name: value})
+            assert not result.correct
+            assert f"unit=\"{other}\"" in str(result), str(result)
+            assert f"expects {part.unit}" in str(result)
+            # ... and with that unit declared, it is right
+            assert check(exercise_id, {part.name: (value, other)}).correct
+            hinted += 1
+    if exercise.parts[0].unit and len(exercise.parts) == 1:
+        part = exercise.parts[0]
+        dimension = UNITS[part.unit][0]
+        other = next(u for u, (d, _) in UNITS.items() if d == dimension and u != part.unit)
+        value = answers[part.name] / UNITS[other][1]
+        assert check(exercise_id, value, unit=other).correct
+        assert "looks like" in str(check(exercise_id, value)).lower()
+    assert hinted or all(not p.unit for p in exercise.parts)
+
+
+# ---------------------------------------------------------------------------------------------
+# The chapter's printed answers where ours differs
+# ---------------------------------------------------------------------------------------------
+
+
+def test_printed_answers_that_we_do_not_reproduce():
+    # Problem 13.2: printed 114,000 kg, ours 110,773 kg (2.9 % off): not accepted.
+    assert not check("P13.2", 114_000).correct
+    # Problem 13.3: printed 2733 kg (the answer for Isp = 430 s), ours 2502 kg: not accepted.
+    assert not check("P13.3", 2733).correct
+    # Problem 13.6: printed 1125 kg, ours 1134.9 kg (0.9 % off, tolerance 0.5 %): "close".
+    result = check("P13.6", 1125)
+    assert not result.correct and str(result).startswith("P13.6: Close")
+    # Problem 13.4's printed n and delta-v are accepted (n = 2.039, delta-v = 6.500 km/s).
+    assert check("P13.4", {"n": 2.04, "delta_v": (6.50, "km/s")}).correct
+
+
+# ---------------------------------------------------------------------------------------------
+# The check() interface
+# ---------------------------------------------------------------------------------------------
+
+
+def test_messages():
+    assert str(check("E13.3.2", {"isp": 339.8})) == (
+        "E13.3.2:\n- isp: Correct (within 0.5 %).\n- not checked yet: burn_time"
+    )
+    assert str(check("E13.2.2", 7.76, unit="km/s")) == "E13.2.2: Correct (within 0.5 %)."
+    assert check("E13.2.2", 7.76, unit="km/s")._repr_markdown_() == (
+        "**E13.2.2**: Correct (within 0.5 %)."
+    )
+    assert str(check("E13.2.2", 7.76)) == (
+        'E13.2.2: Not yet: looks like km/s; this exercise expects m/s (convert, or pass '
+        'unit="km/s").'
+    )
+    assert "looks like tonnes (t)" in str(check("P13.3", 2.502))
+    assert "looks like minutes (min)" in str(check("E13.3.2", {"burn_time": 3.0}))
+    assert "looks like radians (rad)" in str(check("E13.4.2", math.radians(89.818)))
+    assert "looks like atm" in str(check("E13.4.4", {"max_q": 1.081}))
+    assert 'value in m/s, but you passed unit="km/s"' in str(check("E13.2.2", 7760, unit="km/s"))
+    assert str(check("E13.2.1", 0.3894)) == "E13.2.1: Not yet: check the sign."
+    assert str(check("E13.2.2", 3000)) == (
+        "E13.2.2: Not yet: not within 0.5 % of our answer (answers are in m/s unless you pass "
+        "unit=...)."
+    )
+    assert str(check("E13.2.2", 3, unit="kg")) == (
+        "E13.2.2: Not yet: this asks for a speed (in m/s); kg is a unit of mass."
+    )
+    assert str(check("E13.5.1", 4)) == "E13.5.1: Not yet."
+    assert str(check("E13.5.1", 4.5)) == "E13.5.1: Not yet (a whole number is expected)."
+    assert str(check("E13.4.2", 89.8)).startswith("E13.4.2: Not yet")  # 0.018 deg off
+
+
+def test_integer_and_numpy_answers():
+    assert check("E13.5.1", np.int64(independent("E13.5.1")["n_stages"])).correct
+    assert check("E13.5.1", float(independent("E13.5.1")["n_stages"])).correct
+    assert check("E13.2.2", np.float64(independent("E13.2.2")["speed"])).correct
+
+
+def test_unknown_exercise_id_lists_the_valid_ones():
+    with pytest.raises(ValueError, match=r"exercise_id must be one of E13\.2\.1, .*P13\.6, E13\.6"):
+        check("13.2", 1.0)
+
+
+def test_unknown_unit_lists_the_allowed_ones():
+    with pytest.raises(ValueError, match=r"unit must be one of 'm', 'km', .*'atm'.*got 'mph'"):
+        check("E13.2.2", 7.76, unit="mph")
+    with pytest.raises(ValueError, match="unit must be one of"):
+        check("P13.4", {"delta_v": (6.5, "furlong/fortnight")})
+
+
+@pytest.mark.parametrize(
+    ("args", "pattern"),
+    [
+        (("P13.4", 2.04), r"P13\.4 has several parts \(n, delta_v, "),
+        (("P13.4", {"N": 2.04}), r"unknown part 'N'; the parts of P13\.4 are n, delta_v"),
+        (("P13.4", {"n": 2.04}, "km"), "unit must be None when answer is a dict"),
+        (("P13.4", {"n": (2.04, "km", 1)}), r"number or a \(number, unit\) pair"),
+        (("E13.2.2", "7.76"), "answer must be a number, got '7.76'"),
+        (("E13.2.2", math.nan), "answer must be a finite number"),
+        (("E13.2.2", True), "answer must be a number"),
+        (("P13.4", {"n": None}), r"answer\['n'\] must be a number"),
+        (("P13.4", {}), "answer must give at least one part of P13.4"),
+        ((["P13.4"], 2.04), "exercise_id must be one of"),
+    ],
+)
+def test_bad_calls(args, pattern):
+    with pytest.raises(ValueError, match=pattern):
+        check(*args)
+
+
+def test_registry_and_results_are_read_only():
+    with pytest.raises(TypeError):
+        EXERCISES["X"] = None
+    with pytest.raises(TypeError):
+        UNITS["mph"] = ("speed", 0.447)
+    result = check("E13.2.2", 7760)
+    with pytest.raises(AttributeError):
+        result.exercise_id = "P13.1"
+
+
+def test_tolerance_texts():
+    parts = {p.name: p for e in EXERCISES.values() for p in e.parts}
+    assert parts["pitchover_angle"].tolerance_text == "within 0.001 deg"
+    assert parts["payload_mass"].tolerance_text == "within 1 %"
+    assert parts["n_stages"].tolerance_text == "exactly"
