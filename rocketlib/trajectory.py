@@ -48,7 +48,7 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.atmosphere import mach_number
-from rocketlib.constants import G0, R_EARTH, RHO0, SCALE_HEIGHT
+from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
 
 _DEG = math.pi / 180
@@ -239,28 +239,38 @@ class GravityTurnResult:
     impact_time: float | None
     integrator: str
 
-    def summary(self):
-        """The ascent in the layout of the chapter's printed output [km, km/s, deg, atm]."""
-        from rocketlib.constants import ATM
+    def in_chapter_units(self):
+        """The twelve quantities of the chapter's printed output, in its order and units.
 
-        rows = [
-            ("Maximum dynamic pressure", f"{self.max_q / ATM:.3f} atm"),
-            ("   Time", f"{self.max_q_time / 60:.3f} min"),
-            ("   Speed", f"{self.max_q_speed / 1e3:.3f} km/s"),
-            ("   Altitude", f"{self.max_q_altitude / 1e3:.3f} km"),
-            ("   Mach number", f"{self.max_q_mach:.3f}"),
-            ("At impact:" if self.impacted else "At burnout:", ""),
-            ("   Time", f"{self.burnout_time:.3f} s"),
-            ("   Speed", f"{self.burnout_speed / 1e3:.3f} km/s"),
-            ("   Flight path angle", f"{self.burnout_gamma_deg:.3f} deg"),
-            ("   Altitude", f"{self.burnout_altitude / 1e3:.3f} km"),
-            ("   Downrange distance", f"{self.burnout_downrange / 1e3:.3f} km"),
-            ("   Drag loss", f"{self.drag_loss / 1e3:.3f} km/s"),
-            ("   Gravity loss", f"{self.gravity_loss / 1e3:.3f} km/s"),
-        ]
-        lines = [f"{name:<26}{value:>14}" for name, value in rows]
+        Returns
+        -------
+        dict
+            Name -> value, with the unit in the name: burn time [s]; max q [atm],
+            its time [min], speed [km/s], altitude [km] and Mach number; burnout
+            speed [km/s], flight-path angle [deg], altitude and downrange [km],
+            drag and gravity losses [km/s].
+        """
+        return {
+            "burn time [s]": self.burnout_time,
+            "max q [atm]": self.max_q / ATM,
+            "time of max q [min]": self.max_q_time / 60,
+            "speed at max q [km/s]": self.max_q_speed / 1e3,
+            "altitude at max q [km]": self.max_q_altitude / 1e3,
+            "Mach number at max q": self.max_q_mach,
+            "burnout speed [km/s]": self.burnout_speed / 1e3,
+            "burnout flight-path angle [deg]": self.burnout_gamma_deg,
+            "burnout altitude [km]": self.burnout_altitude / 1e3,
+            "burnout downrange [km]": self.burnout_downrange / 1e3,
+            "drag loss [km/s]": self.drag_loss / 1e3,
+            "gravity loss [km/s]": self.gravity_loss / 1e3,
+        }
+
+    def summary(self):
+        """The ascent as text, in the units of the chapter's printed output (3 decimals)."""
+        lines = [f"{name:<34}{value:>10.3f}" for name, value in self.in_chapter_units().items()]
         if self.impacted:
-            lines.insert(0, f"The vehicle fell back to the ground at t = {self.impact_time:.1f} s.")
+            lines.insert(0, f"The vehicle fell back to the ground at t = {self.impact_time:.1f} s; "
+                            "the burnout values are those at impact.")
         return "\n".join(lines)
 
 

@@ -28,39 +28,22 @@ _M0_PROGRAM = 149_912 * 0.4536
 PROGRAM = dict(m0=_M0_PROGRAM, thrust=1.4 * _M0_PROGRAM * G0, isp=390.0, mass_ratio=7.0,
                diameter=196.85 * 0.0254)
 
-# The chapter's printed output of Example 13.3, each with its last printed digit.
+# The chapter's printed output of Example 13.3: value and the unit of its last printed digit,
+# keyed like GravityTurnResult.in_chapter_units().
 PRINTED = {
-    "burn_time_s": (238.776, 1e-3),
-    "max_q_atm": (0.156, 1e-3),
-    "max_q_time_min": (1.110, 1e-3),
-    "max_q_speed_kms": (0.302, 1e-3),
-    "max_q_altitude_km": (9.424, 1e-3),
-    "max_q_mach": (0.999, 1e-3),
-    "burnout_speed_kms": (5.737, 1e-3),
-    "burnout_gamma_deg": (9.154, 1e-3),
-    "burnout_altitude_km": (110.324, 1e-3),
-    "burnout_downrange_km": (318.364, 1e-3),
-    "drag_loss_kms": (0.298, 1e-3),
-    "gravity_loss_kms": (1.410, 1e-3),
+    "burn time [s]": (238.776, 1e-3),
+    "max q [atm]": (0.156, 1e-3),
+    "time of max q [min]": (1.110, 1e-3),
+    "speed at max q [km/s]": (0.302, 1e-3),
+    "altitude at max q [km]": (9.424, 1e-3),
+    "Mach number at max q": (0.999, 1e-3),
+    "burnout speed [km/s]": (5.737, 1e-3),
+    "burnout flight-path angle [deg]": (9.154, 1e-3),
+    "burnout altitude [km]": (110.324, 1e-3),
+    "burnout downrange [km]": (318.364, 1e-3),
+    "drag loss [km/s]": (0.298, 1e-3),
+    "gravity loss [km/s]": (1.410, 1e-3),
 }
-
-
-def _as_printed(r):
-    """Our result in the units of the chapter's output table."""
-    return {
-        "burn_time_s": r.burnout_time,
-        "max_q_atm": r.max_q / ATM,
-        "max_q_time_min": r.max_q_time / 60,
-        "max_q_speed_kms": r.max_q_speed / 1e3,
-        "max_q_altitude_km": r.max_q_altitude / 1e3,
-        "max_q_mach": r.max_q_mach,
-        "burnout_speed_kms": r.burnout_speed / 1e3,
-        "burnout_gamma_deg": r.burnout_gamma_deg,
-        "burnout_altitude_km": r.burnout_altitude / 1e3,
-        "burnout_downrange_km": r.burnout_downrange / 1e3,
-        "drag_loss_kms": r.drag_loss / 1e3,
-        "gravity_loss_kms": r.gravity_loss / 1e3,
-    }
 
 
 def test_flight_path_angle_rate_example_in_13_2():
@@ -86,7 +69,7 @@ def test_gravity_eq_1_36():
 def test_rkf45_reproduces_every_printed_value_of_example_13_3(key):
     # Chapter 13, Example 13.3 output table, with the program's own inputs: every value to
     # half a unit of its last printed digit.
-    ours = _as_printed(simulate_gravity_turn(**PROGRAM, integrator="rkf45"))[key]
+    ours = simulate_gravity_turn(**PROGRAM, integrator="rkf45").in_chapter_units()[key]
     printed, unit = PRINTED[key]
     assert ours == pytest.approx(printed, abs=0.5 * unit)
 
@@ -95,8 +78,9 @@ def test_rkf45_with_the_rounded_inputs_of_the_text():
     # With the example text's rounded inputs (68,000 kg, 933.91 kN, 5 m) the same program
     # lands within a few units of the last printed digit; the altitude, the most sensitive,
     # within 15 m of 110.324 km.
-    ours = _as_printed(simulate_gravity_turn(**EXAMPLE, integrator="rkf45"))
-    slack = {"burnout_gamma_deg": 5, "burnout_altitude_km": 15, "burnout_downrange_km": 10}
+    ours = simulate_gravity_turn(**EXAMPLE, integrator="rkf45").in_chapter_units()
+    slack = {"burnout flight-path angle [deg]": 5, "burnout altitude [km]": 15,
+             "burnout downrange [km]": 10}
     for key, (printed, unit) in PRINTED.items():
         assert ours[key] == pytest.approx(printed, abs=slack.get(key, 0.5) * unit), key
 
@@ -140,9 +124,9 @@ def test_adaptive_max_q_is_the_maximum_of_the_continuous_solution():
 def test_adaptive_agrees_with_the_chapter_where_the_chapter_converged():
     # Example 13.3: the burnout speed and both losses are insensitive to the integration error
     # of the chapter's program; the converged values agree with its printed digits.
-    ours = _as_printed(simulate_gravity_turn(**PROGRAM))
-    for key in ("burn_time_s", "burnout_speed_kms", "drag_loss_kms", "gravity_loss_kms",
-                "max_q_atm"):
+    ours = simulate_gravity_turn(**PROGRAM).in_chapter_units()
+    for key in ("burn time [s]", "burnout speed [km/s]", "drag loss [km/s]",
+                "gravity loss [km/s]", "max q [atm]"):
         printed, unit = PRINTED[key]
         assert ours[key] == pytest.approx(printed, abs=0.5 * unit * 2), key
 
@@ -182,7 +166,7 @@ def test_result_arrays():
     assert not r.impacted and r.impact_time is None
     with pytest.raises(dataclasses.FrozenInstanceError):
         r.burnout_speed = 0.0
-    assert "Drag loss" in r.summary()
+    assert "drag loss [km/s]" in r.summary()
 
 
 @pytest.mark.parametrize("integrator", ["adaptive", "rkf45"])
