@@ -60,6 +60,7 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.constants import G0
+from rocketlib.tables import table
 from rocketlib.thrust import exhaust_velocity
 
 _LOG_MAX_FLOAT = math.log(np.finfo(float).max)
@@ -77,17 +78,6 @@ __all__ = [
     "restricted_staging",
     "staged_delta_v",
 ]
-
-
-def _table(header, rows):
-    """Format ``rows`` (tuples of already formatted strings) under ``header``."""
-    widths = [max(len(r[k]) for r in [header, *rows]) for k in range(len(header))]
-    lines = [
-        "  ".join(cell.rjust(w) for cell, w in zip(row, widths, strict=True))
-        for row in [header, *rows]
-    ]
-    lines.insert(1, "  ".join("-" * w for w in widths))
-    return "\n".join(lines)
 
 
 def mass_ratio(payload_ratio, structural_ratio):
@@ -226,6 +216,10 @@ class RestrictedStagingResult:
             f"v_bo = {self.burnout_velocity / 1e3:.3f} km/s, n = {self.mass_ratio:.4f}, "
             f"lambda = {self.payload_ratio:.4f}, m0 = {self.total_mass:,.0f} kg\n"
         )
+        return head + str(self.stage_table())
+
+    def stage_table(self):
+        """The stages as a :class:`rocketlib.tables.Table`: m0)_i, m_E)_i, m_p)_i [kg]."""
         rows = [
             (f"{i}", f"{m0:,.1f}", f"{me:,.1f}", f"{mp:,.1f}")
             for i, (m0, me, mp) in enumerate(
@@ -233,7 +227,7 @@ class RestrictedStagingResult:
                 start=1,
             )
         ]
-        return head + _table(("stage", "m0 [kg]", "m_E [kg]", "m_p [kg]"), rows)
+        return table(("stage", "m0)i [kg]", "m_E)i [kg]", "m_p)i [kg]"), rows)
 
 
 def restricted_staging(n_stages, isp, structural_ratio, payload_fraction, payload_mass):
@@ -370,6 +364,10 @@ class OptimalStagingResult:
             f"eta = {self.eta * 1e3:.4f} s/km, m0 = {self.total_mass:,.1f} kg, "
             f"pi_PL = {self.payload_fraction:.4f}\n"
         )
+        return head + str(self.stage_table())
+
+    def stage_table(self):
+        """The stages as a :class:`rocketlib.tables.Table` (Isp [s], masses [kg])."""
         rows = [
             (
                 f"{i + 1}",
@@ -383,8 +381,8 @@ class OptimalStagingResult:
             )
             for i in range(self.n_stages)
         ]
-        header = ("stage", "Isp [s]", "eps", "n", "m [kg]", "m_E [kg]", "m_p [kg]", "lambda")
-        return head + _table(header, rows)
+        header = ("stage", "Isp [s]", "ε", "n", "m [kg]", "m_E [kg]", "m_p [kg]", "λ")
+        return table(header, rows)
 
 
 def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):

@@ -32,16 +32,20 @@ class Table:
                 )
 
     def _repr_markdown_(self):
-        lines = ["| " + " | ".join(self.header) + " |",
-                 "|" + "|".join(" --- " for _ in self.header) + "|"]
+        # the first column (names) left-aligned, the others (numbers) right-aligned
+        rule = [" --- "] + [" ---: "] * (len(self.header) - 1)
+        lines = ["| " + " | ".join(self.header) + " |", "|" + "|".join(rule) + "|"]
         lines += ["| " + " | ".join(row) + " |" for row in self.rows]
         return "\n".join(lines)
 
     def __str__(self):
         cells = [self.header, *self.rows]
         widths = [max(len(row[k]) for row in cells) for k in range(len(self.header))]
-        lines = ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
-                 for row in cells]
+        lines = [
+            "  ".join([row[0].ljust(widths[0])]
+                      + [c.rjust(w) for c, w in zip(row[1:], widths[1:], strict=True)]).rstrip()
+            for row in cells
+        ]
         lines.insert(1, "  ".join("-" * w for w in widths))
         return "\n".join(lines)
 
@@ -89,3 +93,8 @@ def printed_vs_ours(rows):
         out.append((quantity, printed, format(ours, fmt),
                     "agrees" if agrees else f"off by {diff:+{fmt}}"))
     return table(("quantity", "chapter", "rocketlib", "to the printed digits"), out)
+
+
+def fixed(value, decimals):
+    """``value`` with ``decimals`` decimals, never as "-0.000" for a tiny negative value."""
+    return f"{round(value, decimals) + 0.0:.{decimals}f}"

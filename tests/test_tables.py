@@ -2,13 +2,13 @@
 
 import pytest
 
-from rocketlib.tables import printed_vs_ours, rounded, table
+from rocketlib.tables import fixed, printed_vs_ours, rounded, table
 
 
 def test_markdown_and_text():
     t = table(["quantity", "chapter", "ours"], [["v_bo", "5.737 km/s", "5.737 km/s"]])
     assert t._repr_markdown_() == (
-        "| quantity | chapter | ours |\n| --- | --- | --- |\n| v_bo | 5.737 km/s | 5.737 km/s |"
+        "| quantity | chapter | ours |\n| --- | ---: | ---: |\n| v_bo | 5.737 km/s | 5.737 km/s |"
     )
     assert str(t).splitlines()[1] == "--------  ----------  ----------"
 
@@ -32,3 +32,9 @@ def test_printed_vs_ours_judges_to_the_last_printed_digit():
 def test_rounded_keeps_ten_significant_digits():
     assert rounded(5657.237606560632) == 5657.237607
     assert rounded(2 / 3, 3) == 0.667
+
+
+def test_fixed_never_prints_negative_zero():
+    assert fixed(-1e-9, 3) == "0.000"
+    assert fixed(-0.0004, 3) == "0.000"
+    assert fixed(-0.0006, 3) == "-0.001"
