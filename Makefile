@@ -4,8 +4,14 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 HTML := _build/html
+STUDENT_HTML := _build/student/html
+PORT ?= 8000
+CHROMIUM := /usr/bin/chromium
+CHROMEDRIVER := /usr/bin/chromedriver
+NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
-.PHONY: book test lint unit nbval check-book lab serve bench lock clean
+.PHONY: book book-student test lint unit nbval check-book check-student browser lab serve \
+	bench lock clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -16,30 +22,55 @@ $(STAMP): pyproject.toml constraints.txt
 book: $(STAMP)
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
 
-test: $(STAMP) lint unit nbval check-book
+# The same book with every solution removed (sphinx-exercise's hide_solutions).
+book-student: $(STAMP)
+	$(BIN)/python book/_ext/student_edition.py $(STUDENT_HTML)
+
+# In this order: lint, unit tests, nbval, book build, student edition + its check, browser.
+test: $(STAMP) lint unit nbval check-book check-student browser
 
 lint: $(STAMP)
-	$(BIN)/ruff check rocketlib tests benchmarks
+	$(BIN)/ruff check rocketlib tests benchmarks book/_ext
 
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests
+	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
 
+# Strict nbval: every stored text output of every notebook in book/ must match a fresh run
+# (images are not compared; tests/nbval_images.py extends that to glued figures).
 nbval: $(STAMP)
-	$(BIN)/python -m pytest --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg -p no:randomly book
+ifeq ($(strip $(NOTEBOOKS)),)
+	@echo "nbval: no notebooks in book/ yet, nothing to validate"
+else
+	$(BIN)/python -m pytest --nbval --nbval-current-env -p tests.nbval_images \
+		--nbval-sanitize-with tests/nbval_sanitize.cfg -p no:randomly $(NOTEBOOKS)
+endif
 
 check-book: book
+
+check-student: book book-student
+	$(BIN)/python -m pytest tests/book
+
+browser: book
+ifeq ($(wildcard $(CHROMIUM)),)
+	@echo "SKIPPED the browser test: $(CHROMIUM) is not installed (apt-get install chromium chromium-driver)"
+else ifeq ($(wildcard $(CHROMEDRIVER)),)
+	@echo "SKIPPED the browser test: $(CHROMEDRIVER) is not installed (apt-get install chromium-driver)"
+else
+	$(BIN)/python -m pytest tests/browser
+endif
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab book
 
 serve:
-	$(BIN)/python -m http.server --directory $(HTML) 8000
+	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(HTML) $(PORT)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gravity_turn.py
 
 lock: $(STAMP)
-	$(BIN)/python -m pip freeze --exclude-editable > constraints.txt
+	{ grep '^#' constraints.txt; $(BIN)/python -m pip freeze --exclude-editable; } > constraints.txt.new
+	mv constraints.txt.new constraints.txt
 
 clean:
 	rm -rf _build

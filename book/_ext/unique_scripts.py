@@ -1,0 +1,21 @@
+"""Write each inline <script> of a page once (a Sphinx 7.4 bug, fixed in sphinx-doc/sphinx#13402).
+
+An inline script added after the HTML builder has started, like sphinx-thebe's
+``const THEBE_JS_URL = ...``, is registered once with the file name ``None`` and once with
+``""``, so Sphinx 7.4 writes it twice and the browser reports the second ``const`` as a
+SyntaxError on every page.
+"""
+
+
+def drop_duplicate_scripts(app, pagename, templatename, context, doctree):
+    scripts = {}
+    for script in context.get("script_files", []):
+        key = (script.filename or "", script.priority, tuple(sorted(script.attributes.items())))
+        scripts.setdefault(key, script)
+    context["script_files"] = list(scripts.values())
+
+
+def setup(app):
+    # after every other handler, some of which add the page's own scripts
+    app.connect("html-page-context", drop_duplicate_scripts, priority=900)
+    return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
