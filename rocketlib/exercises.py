@@ -171,6 +171,59 @@ class Exercise:
         """The names of the parts, in order."""
         return tuple(p.name for p in self.parts)
 
+    def self_check_markdown(self) -> str:
+        """How to check an answer to this exercise, as Markdown (no answer in it)."""
+
+        def kind(part):
+            if part.integer:
+                return "a whole number"
+            return f"in {part.unit}" if part.unit else "a pure number"
+
+        if len(self.parts) == 1:
+            (part,) = self.parts
+            return (f'*Self-check:* `check("{self.id}", answer)` with the {part.quantity}, '
+                    f"{kind(part)}; accepted {part.tolerance_text}.")
+        lines = [f'*Self-check:* `check("{self.id}", {{...}})` with a dict of any of these parts:',
+                 ""]
+        lines += [f"- `{p.name}`: {p.quantity}, {kind(p)}; accepted {p.tolerance_text}"
+                  for p in self.parts]
+        return "\n".join(lines)
+
+    def _repr_markdown_(self) -> str:
+        return f"**{self.id}: {self.title}**\n\n{self.question}\n\n{self.self_check_markdown()}"
+
+
+def glue_exercises(section):
+    """Glue the title, question and self-check text of a section's exercises for its page.
+
+    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
+    ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
+    that :func:`check` grades against.
+
+    Parameters
+    ----------
+    section : str
+        A chapter section, e.g. ``"13.5"``.
+
+    Returns
+    -------
+    tuple of str
+        The ids glued, in registry order.
+    """
+    from IPython.display import Markdown
+    from myst_nb import glue
+
+    ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
+    if not ids:
+        sections = sorted({ex.section for ex in EXERCISES.values()})
+        raise ValueError(f"section must be one of {sections}, got {section!r}")
+    for exercise_id in ids:
+        ex = EXERCISES[exercise_id]
+        for kind, text in (("title", ex.title), ("question", ex.question),
+                           ("parts", ex.self_check_markdown())):
+            glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
+    return ids
+
 
 @dataclass(frozen=True)
 class PartCheck:
@@ -323,7 +376,8 @@ def _e13_4_1():
 
 
 def _e13_4_2():
-    return {"pitchover_angle": pitchover_angle_for(0.0, **_EXAMPLE_13_3)}
+    return {"pitchover_angle": pitchover_angle_for(0.0, pitchover_altitude=300.0,
+                                                   **_EXAMPLE_13_3)}
 
 
 def _e13_4_3():
@@ -576,8 +630,9 @@ _EXERCISE_LIST = (
         section="13.4",
         title="Pitchover angle for a horizontal burnout",
         question=(
-            "For the vehicle of Example 13.3 (pitchover at 130 m), what initial flight-path "
-            "angle gamma_0 makes it burn out flying horizontally (gamma = 0)?"
+            "The vehicle of Example 13.3 now starts its pitchover higher, at 300 m instead of "
+            "130 m. What initial flight-path angle gamma_0 makes it burn out flying "
+            "horizontally (gamma = 0)?"
         ),
         parts=(Part("pitchover_angle", "pitchover angle", "deg", rel_tol=0.0, abs_tol=1e-3),),
     ),

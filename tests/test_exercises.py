@@ -92,11 +92,12 @@ def _reference_max_q(**kwargs):
 
 
 def _pitchover_for_horizontal_burnout():
-    # secant iteration on the Cartesian reference integrator
+    # secant iteration on the Cartesian reference integrator, pitchover at 300 m
     def gamma(g0):
-        return reference_gravity_turn(**EXAMPLE_13_3, pitchover_angle_deg=g0)["burnout_gamma_deg"]
+        return reference_gravity_turn(**EXAMPLE_13_3, pitchover_altitude=300.0,
+                                      pitchover_angle_deg=g0)["burnout_gamma_deg"]
 
-    a, b = 89.81, 89.82
+    a, b = 89.50, 89.52
     fa, fb = gamma(a), gamma(b)
     for _ in range(30):
         a, b, fa = b, b - fb * (b - a) / (fb - fa), fb
@@ -335,7 +336,7 @@ def test_messages():
     )
     assert "looks like tonnes (t)" in str(check("P13.3", 2.502))
     assert "looks like minutes (min)" in str(check("E13.3.2", {"burn_time": 3.0}))
-    assert "looks like radians (rad)" in str(check("E13.4.2", math.radians(89.818)))
+    assert "looks like radians (rad)" in str(check("E13.4.2", math.radians(89.515)))
     assert "looks like atm" in str(check("E13.4.4", {"max_q": 1.081}))
     assert 'value in m/s, but you passed unit="km/s"' in str(check("E13.2.2", 7760, unit="km/s"))
     assert str(check("E13.2.1", 0.3894)) == "E13.2.1: Not yet: check the sign."
@@ -348,7 +349,7 @@ def test_messages():
     )
     assert str(check("E13.5.1", 4)) == "E13.5.1: Not yet."
     assert str(check("E13.5.1", 4.5)) == "E13.5.1: Not yet (a whole number is expected)."
-    assert str(check("E13.4.2", 89.8)).startswith("E13.4.2: Not yet")  # 0.018 deg off
+    assert str(check("E13.4.2", 89.5)).startswith("E13.4.2: Not yet")  # 0.015 deg off
 
 
 def test_integer_and_numpy_answers():
@@ -404,3 +405,21 @@ def test_tolerance_texts():
     assert parts["pitchover_angle"].tolerance_text == "within 0.001 deg"
     assert parts["payload_mass"].tolerance_text == "within 1 %"
     assert parts["n_stages"].tolerance_text == "exactly"
+
+
+def test_exercise_markdown_states_the_question_and_parts_but_no_answer():
+    from rocketlib.exercises import EXERCISES
+
+    ex = EXERCISES["P13.4"]
+    text = ex._repr_markdown_()
+    assert ex.question in text and "`m0_3`: initial mass of stage 3, in kg" in text
+    # Problem 13.4's printed answer n = 2.04 must not leak into the self-check line
+    assert "2.04" not in ex.self_check_markdown()
+    assert EXERCISES["E13.5.1"].self_check_markdown().endswith("a whole number; accepted exactly.")
+
+
+def test_glue_exercises_rejects_an_unknown_section():
+    from rocketlib.exercises import glue_exercises
+
+    with pytest.raises(ValueError, match=r"section must be one of \['13.2'"):
+        glue_exercises("13.9")
