@@ -712,7 +712,7 @@ _EXERCISE_LIST = (
         question=(
             "In the stage-count explorer (Fig. 13.8), set Isp = 400 s, payload fraction 0.02 and "
             "structural ratio 0.10. (a) How many similar stages are needed to reach 12 km/s? "
-            "(b) What burnout speed do the curves approach as N grows?"
+            "(b) What burnout speed do the points approach as N grows?"
         ),
         parts=(
             Part("n_stages", "fewest stages reaching 12 km/s", integer=True),
