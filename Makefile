@@ -67,6 +67,7 @@ serve:
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gravity_turn.py
+	$(BIN)/python benchmarks/bench_widgets.py
 
 lock: $(STAMP)
 	{ grep '^#' constraints.txt; $(BIN)/python -m pip freeze --exclude-editable; } > constraints.txt.new
