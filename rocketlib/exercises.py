@@ -29,13 +29,13 @@ from __future__ import annotations
 
 import functools
 import math
-import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
 from scipy.optimize import brentq
 
+from rocketlib._validation import require_real
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
@@ -825,15 +825,6 @@ def _expected(exercise_id):
 # ---------------------------------------------------------------------------------------------
 
 
-def _number(name, value):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be a finite number, got {value}")
-    return value
-
-
 def _unit_size(unit):
     if unit not in UNITS:
         raise ValueError(
@@ -966,7 +957,7 @@ def check(exercise_id, answer, unit=None):
                     _unit_size(item_unit)
             else:
                 value, item_unit = item, None
-            given[name] = (_number(f"answer[{name!r}]", value), item_unit)
+            given[name] = (require_real(f"answer[{name!r}]", value), item_unit)
     else:
         if len(exercise.parts) > 1:
             raise ValueError(
@@ -975,7 +966,7 @@ def check(exercise_id, answer, unit=None):
             )
         if unit is not None:
             _unit_size(unit)
-        given = {exercise.parts[0].name: (_number("answer", answer), unit)}
+        given = {exercise.parts[0].name: (require_real("answer", answer), unit)}
 
     expected = _expected(exercise_id)
     verdicts = tuple(
