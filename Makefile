@@ -36,12 +36,12 @@ unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
-# (images are not compared; tests/nbval_images.py extends that to glued figures).
+# (image outputs are not compared: figures are cell outputs, never glued).
 nbval: $(STAMP)
 ifeq ($(strip $(NOTEBOOKS)),)
 	@echo "nbval: no notebooks in book/ yet, nothing to validate"
 else
-	$(BIN)/python -m pytest --nbval --nbval-current-env -p tests.nbval_images \
+	$(BIN)/python -m pytest --nbval --nbval-current-env \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg -p no:randomly $(NOTEBOOKS)
 endif
 

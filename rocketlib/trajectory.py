@@ -269,8 +269,8 @@ class GravityTurnResult:
         """The ascent as text, in the units of the chapter's printed output (3 decimals)."""
         lines = [f"{name:<34}{value:>10.3f}" for name, value in self.in_chapter_units().items()]
         if self.impacted:
-            lines.insert(0, f"The vehicle fell back to the ground at t = {self.impact_time:.1f} s; "
-                            "the burnout values are those at impact.")
+            lines[:0] = [f"Fell back to the ground at t = {self.impact_time:.1f} s;",
+                         "the burnout values are those at impact."]
         return "\n".join(lines)
 
 

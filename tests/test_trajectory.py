@@ -179,7 +179,7 @@ def test_weak_liftoff_falls_back_to_the_ground(integrator):
     assert r.t[-1] == pytest.approx(r.impact_time)
     assert np.all(r.altitude >= 0) and r.altitude[-1] == pytest.approx(0.0, abs=1e-6)
     assert r.burnout_gamma_deg < 0
-    assert "fell back to the ground" in r.summary()
+    assert r.summary().startswith("Fell back to the ground at t = ")
 
 
 def test_pitchover_angle_for_round_trip():
