@@ -8,6 +8,13 @@ parts:
       - file: book/13_4_rocket_performance
       - file: book/13_5_restricted_staging
       - file: book/13_6_optimal_staging
+  - caption: Exercises
+    chapters:
+      - file: book/exercises_13_2
+      - file: book/exercises_13_3
+      - file: book/exercises_13_4
+      - file: book/exercises_13_5
+      - file: book/exercises_13_6
   - caption: Reference
     chapters:
       - file: book/api

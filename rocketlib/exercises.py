@@ -10,7 +10,7 @@ Every exercise has an id, a one-line title, the question, and one or more
 :func:`check` compares a student's answer with rocketlib's own solution::
 
     from rocketlib.exercises import check
-    check("E13.2.2", 7.76, unit="km/s")          # one part: a number
+    check("E13.2.2", 7.5, unit="km/s")           # one part: a number
     check("P13.4", {"n": 2.04, "delta_v": 6500})  # several parts: a dict by part name
     check("P13.4", {"delta_v": (6.50, "km/s")})   # a part with its own unit
 
@@ -61,7 +61,9 @@ from rocketlib.trajectory import (
     simulate_gravity_turn,
 )
 
-__all__ = ["EXERCISES", "UNITS", "CheckResult", "Exercise", "Part", "PartCheck", "check"]
+__all__ = [
+    "EXERCISES", "UNITS", "CheckResult", "Exercise", "Part", "PartCheck", "check", "glue_exercises",
+]
 
 # unit -> (dimension, value of one unit in the SI unit of its dimension)
 UNITS = MappingProxyType(
