@@ -39,6 +39,7 @@ from rocketlib.staging import (
     payload_ratio,
     restricted_staging,
     staged_delta_v,
+    step_masses,
 )
 from rocketlib.thrust import (
     effective_exhaust_velocity,
@@ -102,6 +103,7 @@ __all__ = [
     "speed_of_sound",
     "staged_delta_v",
     "staged_sounding_rocket",
+    "step_masses",
     "surface_rotation_speed",
     "thrust",
 ]

@@ -385,6 +385,60 @@ class OptimalStagingResult:
         return table(header, rows)
 
 
+def _stack(step_factor, payload_mass):
+    """Masses down the stack from Eq. (13.88), given (n_i - 1)/(1 - n_i eps_i) per stage.
+
+    Returns (m0)_i, m0)_(i+1), m_i) as arrays, stage 1 first. The initial masses
+    are a product down the stack, taken in logarithms to catch overflow.
+    """
+    log_above = math.log(payload_mass) + np.cumsum(np.log1p(step_factor)[::-1])[::-1]
+    if log_above[0] >= _LOG_MAX_FLOAT:
+        raise InfeasibleDesignError(
+            "the vehicle mass exceeds the floating-point range (mass ratios too close to "
+            "1/structural_ratio)"
+        )
+    above = np.exp(log_above)
+    above_next = np.append(above[1:], payload_mass)  # everything above stage i
+    return above, above_next, step_factor * above_next
+
+
+def step_masses(mass_ratios, structural_ratio, payload_mass):
+    """Step masses of a tandem vehicle with chosen stage mass ratios, Eq. (13.88).
+
+    From the top of the stack down, ``m_i = (n_i - 1)/(1 - n_i eps_i)`` times
+    the mass above stage i (the payload plus all higher stages). With the mass
+    ratios of Eq. (13.87) this is the optimal vehicle; with any others it is the
+    vehicle those ratios imply, e.g. an equal split of the burnout speed.
+
+    Parameters
+    ----------
+    mass_ratios : sequence of float
+        n_i per stage, stage 1 first; each in (1, 1/eps_i) [-].
+    structural_ratio : sequence of float
+        eps_i per stage, each in (0, 1) [-].
+    payload_mass : float
+        m_PL [kg], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The step masses m_i (empty plus propellant, Eq. 13.68), stage 1 first [kg];
+        the liftoff mass is their sum plus the payload (Eq. 13.71).
+    """
+    n = as_float_array("mass_ratios", mass_ratios)
+    eps = as_float_array("structural_ratio", structural_ratio, length=n.size)
+    for i, value in enumerate(eps):
+        require_open_unit(f"structural_ratio[{i}]", float(value))
+    for i, (n_i, eps_i) in enumerate(zip(n, eps, strict=True)):
+        if not 1 < n_i < 1 / eps_i:
+            raise ValueError(
+                f"mass_ratios[{i}] must be in (1, 1/structural_ratio[{i}]) = (1, {1 / eps_i:.6g}),"
+                f" got {n_i}"
+            )
+    m_pl = require_positive("payload_mass", payload_mass)
+    return frozen_array(_stack((n - 1) / (1 - n * eps), m_pl)[2])
+
+
 def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):
     """Minimum-mass N-stage vehicle for a burnout speed, Eqs. (13.85)-(13.93).
 
@@ -479,16 +533,7 @@ def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):
             f"burnout_velocity {v_bo} m/s is too low for all {isp.size} stages to carry "
             f"propellant: the optimum gives stage {stage + 1} a mass ratio of 1 (use fewer stages)"
         )
-    # m0)_i for i = 1..N as a product down the stack, in logarithms to catch overflow
-    log_above = math.log(m_pl) + np.cumsum(np.log1p(step_factor)[::-1])[::-1]
-    if log_above[0] >= _LOG_MAX_FLOAT:
-        raise InfeasibleDesignError(
-            f"burnout_velocity {v_bo} m/s is so close to the limit {v_max:.3f} m/s that the "
-            f"vehicle mass exceeds the floating-point range"
-        )
-    above = np.exp(log_above)
-    above_next = np.append(above[1:], m_pl)  # m0)_(i+1): everything above stage i
-    step = step_factor * above_next
+    above, above_next, step = _stack(step_factor, m_pl)
     empty = eps * step  # Eq. (13.89)
     total = float(above[0])
     second_order = eta * c * (eps * n - 1) ** 2 + 2 * eps * n - 1  # Eq. (13.93)

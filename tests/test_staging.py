@@ -24,6 +24,7 @@ from rocketlib import (
     mass_ratio,
     optimal_staging,
     restricted_staging,
+    step_masses,
 )
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -596,3 +597,36 @@ def test_optimal_is_never_heavier_than_a_perturbed_staging(stages, f, size):
         return  # no feasible move in that direction (a stage at n = 1)
     _, m0_perturbed = masses_from_mass_ratios(np.exp(trial), eps, 100.0)
     assert m0_perturbed >= r.total_mass * (1 - 1e-10)
+
+
+def test_step_masses_from_the_printed_mass_ratios_of_example_13_7():
+    # Chapter 13, Example 13.7: Eq. (13.88) with the printed n = 4.541, 2.507, 1.361 gives the
+    # printed step masses 165,700 / 18,070 / 2477 kg, as far as 4-figure ratios allow: rounding
+    # n3 = 1.36062 to 1.361 moves m3 by (dn/n-1) ~ 0.1 %
+    m = step_masses([4.541, 2.507, 1.361], [0.10, 0.15, 0.20], 5000)
+    assert m == pytest.approx([165_700, 18_070, 2477], rel=2e-3)
+
+
+def test_step_masses_two_stages_by_hand_and_as_the_optimum():
+    # Eq. (13.75) by hand: m2 = (n2 - 1)/(1 - n2 eps2) m_PL, m1 = (n1 - 1)/(1 - n1 eps1)(m2 + m_PL)
+    m2 = (2.0 - 1) / (1 - 2.0 * 0.2) * 100
+    m1 = (3.0 - 1) / (1 - 3.0 * 0.1) * (m2 + 100)
+    assert step_masses([3.0, 2.0], [0.1, 0.2], 100).tolist() == pytest.approx([m1, m2], rel=1e-14)
+    r = optimal_staging(10e3, [400, 350, 300], [0.10, 0.15, 0.20], 5000)
+    assert step_masses(r.mass_ratios, [0.10, 0.15, 0.20], 5000) == pytest.approx(r.step_masses,
+                                                                                rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("ratios", "eps", "message"),
+    [
+        ([1.0, 2.0], [0.1, 0.2], r"mass_ratios\[0\] must be in \(1, 1/structural_ratio\[0\]\)"),
+        ([3.0, 5.0], [0.1, 0.2],
+         r"mass_ratios\[1\] must be in \(1, 1/structural_ratio\[1\]\) = \(1, 5\)"),
+        ([3.0], [0.1, 0.2], "structural_ratio must have 1 entries"),
+        ([3.0], [1.2], r"structural_ratio\[0\] must be in \(0, 1\)"),
+    ],
+)
+def test_step_masses_bad_input(ratios, eps, message):
+    with pytest.raises(ValueError, match=message):
+        step_masses(ratios, eps, 100)
