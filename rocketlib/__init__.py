@@ -1,7 +1,7 @@
 """rocketlib: the physics of Chapter 13 (rocket vehicle dynamics) as a small library.
 
-Everything public is re-exported here; SI units in and out (kg, m, s, N, m/s),
-angles in degrees only where a name ends in ``_deg``.
+Every public name can be imported from the package itself. Units are SI in and
+out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
 """
 
 from rocketlib._validation import InfeasibleDesignError
