@@ -272,8 +272,12 @@ class CheckResult:
     def _lines(self, bold):
         if len(self.parts) == 1 and not self.unchecked:  # a one-part exercise
             return [f"{bold(self.exercise_id)}: {self.parts[0].message}"]
+        # parts with the same verdict share a line, so a first try stays short
+        by_message = {}
+        for p in self.parts:
+            by_message.setdefault(p.message, []).append(p.part)
         lines = [f"{bold(self.exercise_id)}:"]
-        lines += [f"- {p.part}: {p.message}" for p in self.parts]
+        lines += [f"- {', '.join(parts)}: {message}" for message, parts in by_message.items()]
         if self.unchecked:
             lines.append(f"- not checked yet: {', '.join(self.unchecked)}")
         return lines

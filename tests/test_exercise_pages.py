@@ -200,7 +200,14 @@ def test_solution_ends_on_a_correct_check(exercise_id):
     verdict = "\n".join(output_texts(checks[-1]))
     assert verdict, f"{exercise_id}: the solution's check has no stored output: execute the page"
     assert "not checked yet" not in verdict, f"{exercise_id}: {verdict}"
-    assert verdict.count("Correct") == len(exercise.parts), f"{exercise_id}: {verdict}"
+    if len(exercise.parts) == 1:
+        assert "Correct" in verdict, f"{exercise_id}: {verdict}"
+    else:  # lines "- part, part: verdict"; parts with the same verdict share a line
+        correct = {name.strip()
+                   for line in verdict.splitlines()
+                   if line.startswith("- ") and ": Correct" in line
+                   for name in line[2:].partition(":")[0].split(",")}
+        assert correct == set(exercise.part_names), f"{exercise_id}: {verdict}"
 
 
 @pytest.mark.parametrize("exercise_id", exercise_ids(lambda e: e.figure is not None))

@@ -326,6 +326,11 @@ def test_messages():
     assert str(check("E13.3.2", {"isp": 339.8})) == (
         "E13.3.2:\n- isp: Correct (within 0.5 %).\n- not checked yet: burn_time"
     )
+    # parts with the same verdict share one line
+    assert str(check("E13.3.1", {"c_sea_level": 1.0, "c_vacuum": 1.0})) == (
+        "E13.3.1:\n- c_sea_level, c_vacuum: Not yet: not within 0.5 % of our answer (answers are "
+        "in m/s unless you pass unit=...)."
+    )
     assert str(check("E13.2.2", 7.76, unit="km/s")) == "E13.2.2: Correct (within 0.5 %)."
     assert check("E13.2.2", 7.76, unit="km/s")._repr_markdown_() == (
         "**E13.2.2**: Correct (within 0.5 %)."
