@@ -10,7 +10,7 @@ CHROMIUM := /usr/bin/chromium
 CHROMEDRIVER := /usr/bin/chromedriver
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
-.PHONY: book book-student test lint unit nbval check-book check-student browser lab serve \
+.PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
 	bench lock clean
 
 $(STAMP): pyproject.toml constraints.txt
@@ -26,11 +26,21 @@ book: $(STAMP)
 book-student: $(STAMP)
 	$(BIN)/python book/_ext/student_edition.py $(STUDENT_HTML)
 
-# In this order: lint, unit tests, nbval, book build, student edition + its check, browser.
-test: $(STAMP) lint unit nbval check-book check-student browser
+# In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
+test: $(STAMP) lint prose unit nbval check-book check-student browser
 
 lint: $(STAMP)
 	$(BIN)/ruff check rocketlib tests benchmarks book/_ext
+
+# The book's prose must be our own: no long word runs shared with the chapter text (the
+# workplace's checker, beside the repository; skipped where it is not there).
+PROSE_CHECK := ../shared/tools/prose_overlap.py
+prose: $(STAMP)
+ifeq ($(wildcard $(PROSE_CHECK)),)
+	@echo "SKIPPED the prose check: $(PROSE_CHECK) is not there"
+else
+	$(BIN)/python $(PROSE_CHECK) book
+endif
 
 unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
