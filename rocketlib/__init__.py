@@ -50,6 +50,7 @@ from rocketlib.thrust import (
 )
 from rocketlib.trajectory import (
     GravityTurnResult,
+    dynamic_pressure,
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
@@ -79,6 +80,7 @@ __all__ = [
     "circular_orbit_speed",
     "delta_v",
     "density",
+    "dynamic_pressure",
     "effective_exhaust_velocity",
     "exhaust_velocity",
     "extrema_on_circle",

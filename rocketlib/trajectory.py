@@ -47,7 +47,7 @@ from rocketlib._validation import (
     require_positive,
     require_real,
 )
-from rocketlib.atmosphere import mach_number
+from rocketlib.atmosphere import density, mach_number
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
 
@@ -56,6 +56,11 @@ _N_SAMPLES = 400
 _RTOL = 1e-9
 # Absolute tolerances of (v [m/s], gamma [rad], x [m], h [m], drag loss, gravity loss [m/s]).
 _ATOL = (1e-6, 1e-9, 1e-3, 1e-3, 1e-6, 1e-6)
+
+
+def _g(h):
+    """g0 / (1 + h/R_E)^2 for a float or an array h [m], unchecked: the rates' fast path."""
+    return G0 / (1 + h / R_EARTH) ** 2
 
 
 def gravity(altitude):
@@ -74,8 +79,27 @@ def gravity(altitude):
     h = np.asarray(altitude, dtype=float)
     if not np.all(np.isfinite(h)) or np.any(h <= -R_EARTH):
         raise ValueError(f"altitude must be finite and above the earth's centre, got {altitude}")
-    g = G0 / (1 + h / R_EARTH) ** 2
+    g = _g(h)
     return float(g) if g.ndim == 0 else g
+
+
+def dynamic_pressure(speed, altitude):
+    """Dynamic pressure q = rho v^2 / 2 of Eq. (13.1), in the exponential atmosphere.
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Speed v [m/s].
+    altitude : float or array_like
+        Altitude h [m]; rho from :func:`rocketlib.density` (Example 13.3, Eq. h).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        q [Pa].
+    """
+    q = 0.5 * density(altitude) * np.asarray(speed, dtype=float) ** 2
+    return float(q) if np.ndim(q) == 0 else q
 
 
 def flight_path_angle_rate(speed, gamma_deg, altitude):
@@ -103,8 +127,7 @@ def flight_path_angle_rate(speed, gamma_deg, altitude):
     h = require_real("altitude", altitude)
     if h < 0:
         raise ValueError(f"altitude must be >= 0, got {h}")
-    g = G0 / (1 + h / R_EARTH) ** 2
-    return -(g - v * v / (R_EARTH + h)) * math.cos(gamma_deg * _DEG) / v / _DEG
+    return -(_g(h) - v * v / (R_EARTH + h)) * math.cos(gamma_deg * _DEG) / v / _DEG
 
 
 @dataclass(frozen=True)
@@ -129,7 +152,7 @@ class _Vehicle:
         """Return (thrust/m, drag/m, g) at time t, speed v and altitude h (while burning)."""
         m = self.m0 - self.mdot * t
         drag = self.drag_factor * math.exp(-h / SCALE_HEIGHT) * v * v
-        return self.thrust / m, drag / m, G0 / (1 + h / R_EARTH) ** 2
+        return self.thrust / m, drag / m, _g(h)
 
     def vertical_rates(self, t, y):
         """Rates of (v, h, drag loss, gravity loss) while gamma is held at 90 deg."""
@@ -140,11 +163,8 @@ class _Vehicle:
     def turn_rates(self, t, y):
         """Rates of (v, gamma, x, h, drag loss, gravity loss), Eqs. (13.6)-(13.8), (13.27)."""
         v, gamma, h = y[0], y[1], y[3]
-        m = self.m0 - self.mdot * t
-        a_thrust = self.thrust / m
-        a_drag = self.drag_factor * math.exp(-h / SCALE_HEIGHT) * v * v / m
+        a_thrust, a_drag, g = self.forces(t, v, h)
         r = R_EARTH + h
-        g = G0 * (R_EARTH / r) ** 2
         sin_g, cos_g = math.sin(gamma), math.cos(gamma)
         return [
             a_thrust - a_drag - g * sin_g,
@@ -307,9 +327,8 @@ def _vehicle(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitchover_
     )
 
 
-def _result(veh, t, v, gamma, x, h, drag_loss, grav_loss, max_q_point, t_pitch, impact, name):
-    """Assemble a GravityTurnResult from sampled arrays (gamma in rad)."""
-    q = 0.5 * RHO0 * np.exp(-h / SCALE_HEIGHT) * v**2
+def _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch, impact, name):
+    """Assemble a GravityTurnResult from sampled arrays (gamma in rad, q in Pa)."""
     tq, vq, hq = (float(value) for value in max_q_point)
     return GravityTurnResult(
         t=t,
@@ -326,7 +345,7 @@ def _result(veh, t, v, gamma, x, h, drag_loss, grav_loss, max_q_point, t_pitch, 
         burnout_downrange=float(x[-1]),
         drag_loss=float(drag_loss[-1]),
         gravity_loss=float(grav_loss[-1]),
-        max_q=0.5 * RHO0 * math.exp(-hq / SCALE_HEIGHT) * vq * vq,
+        max_q=dynamic_pressure(vq, hq),
         max_q_time=tq,
         max_q_speed=vq,
         max_q_altitude=hq,
@@ -354,11 +373,11 @@ def _simulate_rkf45(veh):
         t[k] = t[k - 1] + frac * (t[k] - t[k - 1])
         impact = float(t[k])
         v, gamma, x, h, drag_loss, grav_loss = y.T
-    q = 0.5 * RHO0 * np.exp(-h / SCALE_HEIGHT) * v**2
+    q = dynamic_pressure(v, h)
     k = int(np.argmax(q))
     above = np.flatnonzero(h > veh.pitchover_altitude)
     t_pitch = float(t[above[0]]) if above.size else float(t[-1])
-    return _result(veh, t, v, gamma, x, h, drag_loss, grav_loss, (t[k], v[k], h[k]),
+    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, (t[k], v[k], h[k]),
                    t_pitch, impact, "rkf45")
 
 
@@ -429,7 +448,8 @@ def _simulate_adaptive(veh):
     if impact is not None:
         h[-1] = 0.0
     # Refine the sampled maximum of q on the continuous solution of its phase.
-    k = int(np.argmax(np.exp(-h / SCALE_HEIGHT) * v**2))
+    q = dynamic_pressure(v, h)
+    k = int(np.argmax(q))
     t_lo, t_hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
     if t[k] <= t_pitch:
         tq = _peak_q(veh, vertical.sol, t_lo, min(t_hi, t_pitch), None)
@@ -437,8 +457,8 @@ def _simulate_adaptive(veh):
     else:
         tq = _peak_q(veh, turn.sol, max(t_lo, t_pitch), t_hi, 1)
         vq, hq = turn.sol(tq)[[0, 3]]
-    return _result(veh, t, v, gamma, x, h, drag_loss, grav_loss, (float(tq), vq, hq), t_pitch,
-                   impact, "adaptive")
+    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, (tq, vq, hq), t_pitch, impact,
+                   "adaptive")
 
 
 def simulate_gravity_turn(

@@ -12,6 +12,7 @@ from rocketlib import (
     G0,
     GravityTurnResult,
     InfeasibleDesignError,
+    dynamic_pressure,
     exhaust_velocity,
     flight_path_angle_rate,
     gravity,
@@ -57,6 +58,13 @@ def test_flight_path_angle_rate_vanishes_at_circular_speed_and_vertical():
     v_circ = math.sqrt(gravity(h) * (6378e3 + h))
     assert flight_path_angle_rate(v_circ, 10.0, h) == pytest.approx(0.0, abs=1e-12)
     assert flight_path_angle_rate(300.0, 90.0, 1e3) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_dynamic_pressure_eq_13_1():
+    # q = rho v^2 / 2: at sea level 1.225 kg/m^3 and 100 m/s give 6125 Pa; at one scale height
+    # (7.5 km) the density, and so q, is 1/e of that
+    assert dynamic_pressure(100.0, 0.0) == pytest.approx(6125.0, rel=1e-15)
+    assert dynamic_pressure([100.0], [7.5e3])[0] == pytest.approx(6125.0 / math.e, rel=1e-15)
 
 
 def test_gravity_eq_1_36():
