@@ -38,6 +38,7 @@ from rocketlib.staging import (
     payload_for_delta_v,
     payload_ratio,
     restricted_staging,
+    stage_delta_vs,
     staged_delta_v,
     step_masses,
 )
@@ -103,6 +104,7 @@ __all__ = [
     "sounding_rocket",
     "specific_impulse",
     "speed_of_sound",
+    "stage_delta_vs",
     "staged_delta_v",
     "staged_sounding_rocket",
     "step_masses",

@@ -42,6 +42,7 @@ from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
     SoundingStage,
     burn_time,
+    propellant_fraction,
     round_trip_vehicle,
     staged_sounding_rocket,
 )
@@ -377,8 +378,9 @@ def _e13_3_3():
 
 
 def _e13_4_1():
-    n = math.exp(3.2e3 / (320.0 * G0))  # Eq. (13.29)
-    return {"propellant_fraction": 1 - 1 / n, "burn_time": burn_time(320.0, n, 0.8)}
+    fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
+    return {"propellant_fraction": fraction,
+            "burn_time": burn_time(320.0, 1 / (1 - fraction), 0.8)}  # n from Eq. (13.29)
 
 
 def _e13_4_2():

@@ -587,14 +587,19 @@ def _validated_stages(stages):
     return stages
 
 
-def _staged_delta_v(stages, m_pl):
-    """Sum of c_i ln(m0_i / mf_i) from the top stage down, Eqs. (13.28), (13.80)."""
-    total, above = 0.0, m_pl
+def _stage_delta_vs(stages, m_pl):
+    """c_i ln(m0)_i / mf)_i) per stage, stage 1 first, Eq. (13.28) for each."""
+    gains, above = [], m_pl
     for stage in reversed(stages):
         burnout = above + stage.empty_mass
-        total += exhaust_velocity(stage.isp) * math.log1p(stage.propellant_mass / burnout)
+        gains.append(exhaust_velocity(stage.isp) * math.log1p(stage.propellant_mass / burnout))
         above = burnout + stage.propellant_mass
-    return total
+    return gains[::-1]
+
+
+def _staged_delta_v(stages, m_pl):
+    """Their sum, Eq. (13.80)."""
+    return math.fsum(_stage_delta_vs(stages, m_pl))
 
 
 def staged_delta_v(stages, payload_mass):
@@ -621,6 +626,28 @@ def staged_delta_v(stages, payload_mass):
     stages = _validated_stages(stages)
     m_pl = require_nonnegative("payload_mass", payload_mass)
     return _staged_delta_v(stages, m_pl)
+
+
+def stage_delta_vs(stages, payload_mass):
+    """The speed each stage of a tandem vehicle adds, Eq. (13.28) per stage.
+
+    The terms of :func:`staged_delta_v`, whose sum they are (Eq. 13.80).
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+        The stages in firing order, stage 1 (bottom) first; at least one.
+    payload_mass : float
+        Mass carried above the last stage, >= 0 [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        Velocity increment of each stage, stage 1 first [m/s].
+    """
+    stages = _validated_stages(stages)
+    m_pl = require_nonnegative("payload_mass", payload_mass)
+    return frozen_array(_stage_delta_vs(stages, m_pl))
 
 
 def payload_for_delta_v(delta_v, stages):

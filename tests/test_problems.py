@@ -30,7 +30,13 @@ from rocketlib.orbits import (
     surface_rotation_speed,
 )
 from rocketlib.performance import RoundTripResult, round_trip_vehicle
-from rocketlib.staging import Stage, payload_for_delta_v, payload_ratio, staged_delta_v
+from rocketlib.staging import (
+    Stage,
+    payload_for_delta_v,
+    payload_ratio,
+    stage_delta_vs,
+    staged_delta_v,
+)
 
 # ---------------------------------------------------------------------------------------------
 # Orbit speeds and the earth's rotation
@@ -99,6 +105,16 @@ def test_example_13_4b_restricted_two_stage_vehicle():
     # payload 10,000 kg, Isp 350 s: v_bo = 7.407 km/s (masses printed to 5 significant figures)
     stages = [Stage(131_990, 23_292, 350), Stage(29_513, 5208, 350)]
     assert staged_delta_v(stages, 10_000) / 1e3 == pytest.approx(7.407, abs=5e-4)
+
+
+def test_example_13_4b_similar_stages_add_equal_speeds():
+    # Example 13.4(b): both similar stages add Isp g0 ln n with n from Eq. (13.49), half of
+    # the printed 7.407 km/s each (masses printed to 5 significant figures)
+    n = 1 / (0.05**0.5 * (1 - 0.15) + 0.15)
+    stages = [Stage(131_990, 23_292, 350), Stage(29_513, 5208, 350)]
+    gains = stage_delta_vs(stages, 10_000)
+    assert gains == pytest.approx([350 * 9.81 * math.log(n)] * 2, rel=2e-4)
+    assert gains.sum() == pytest.approx(staged_delta_v(stages, 10_000), rel=1e-15)
 
 
 def test_example_13_7_optimal_vehicle_reaches_10_km_s():
