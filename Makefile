@@ -11,7 +11,7 @@ CHROMEDRIVER := /usr/bin/chromedriver
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean
+	bench lock clean clean-notebooks
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -30,7 +30,13 @@ book-student: $(STAMP)
 test: $(STAMP) lint prose unit nbval check-book check-student browser
 
 lint: $(STAMP)
-	$(BIN)/ruff check rocketlib tests benchmarks book/_ext
+	$(BIN)/ruff check rocketlib tests benchmarks book
+	$(BIN)/python book/_ext/clean_notebooks.py --check
+
+# Drop per-cell execution timestamps and stored widget state from the committed notebooks
+# (outputs stay): run it after executing a notebook, before committing.
+clean-notebooks:
+	$(BIN)/python book/_ext/clean_notebooks.py
 
 # The book's prose must be our own: no long word runs shared with the chapter text (the
 # workplace's checker, beside the repository; skipped where it is not there).
