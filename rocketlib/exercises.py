@@ -197,35 +197,10 @@ class Exercise:
 
 
 def glue_exercises(section):
-    """Glue the title, question and self-check text of a section's exercises for its page.
+    """Moved to :func:`rocketlib.book.glue_exercises`; kept here for the notebooks."""
+    from rocketlib.book import glue_exercises as glue
 
-    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
-    ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
-    that :func:`check` grades against.
-
-    Parameters
-    ----------
-    section : str
-        A chapter section, e.g. ``"13.5"``.
-
-    Returns
-    -------
-    tuple of str
-        The ids glued, in registry order.
-    """
-    from IPython.display import Markdown
-    from myst_nb import glue
-
-    ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
-    if not ids:
-        sections = sorted({ex.section for ex in EXERCISES.values()})
-        raise ValueError(f"section must be one of {sections}, got {section!r}")
-    for exercise_id in ids:
-        ex = EXERCISES[exercise_id]
-        for kind, text in (("title", ex.title), ("question", ex.question),
-                           ("parts", ex.self_check_markdown())):
-            glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
-    return ids
+    return glue(section)
 
 
 @dataclass(frozen=True)

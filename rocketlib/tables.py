@@ -1,7 +1,11 @@
-"""Small formatted tables for the notebooks: Markdown in Jupyter and the book, text elsewhere.
+"""Small formatted tables for results: Markdown in Jupyter and the book, text elsewhere.
 
 Numbers are formatted by the caller (explicit precision), so stored notebook
-outputs stay the same on every machine.
+outputs stay the same on every machine. The result classes of the physics
+modules build their ``stage_table()`` with :func:`table`.
+
+``rounded`` and ``printed_vs_ours`` moved to :mod:`rocketlib.book` (the book's
+helpers); importing them from here still works, for notebooks not yet updated.
 """
 
 from __future__ import annotations
@@ -56,45 +60,19 @@ def table(header, rows):
     return Table(header, tuple(tuple(str(c) for c in row) for row in rows))
 
 
-def rounded(value, digits=10):
-    """``value`` rounded to ``digits`` significant digits, as a float.
-
-    For numbers glued into the book's prose: more digits than any text shows,
-    and the same stored output on every machine, whatever the last bits of the
-    floating-point arithmetic there.
-    """
-    return float(f"{value:.{digits}g}")
-
-
-def printed_vs_ours(rows):
-    """A table of the chapter's printed values beside ours, judged to the printed digit.
-
-    Parameters
-    ----------
-    rows : iterable of tuple
-        ``(quantity, printed, ours, fmt)`` or ``(quantity, printed, ours, fmt, unit)``:
-        the quantity's name, the chapter's value as printed (text, thousands
-        separators allowed), our value (a number in the same unit), the format
-        spec for ours (e.g. ``".3f"``) and, where the printed decimals do not
-        show it, the unit of the last printed digit (e.g. 10 for "131,990").
-
-    Returns
-    -------
-    Table
-        Columns quantity, chapter, rocketlib and whether ours agrees to within
-        half a unit of the last printed digit (else by how much it is off).
-    """
-    out = []
-    for quantity, printed, ours, fmt, *unit in rows:
-        decimals = len(printed.partition(".")[2])
-        last_digit = unit[0] if unit else 10.0**-decimals
-        diff = ours - float(printed.replace(",", ""))
-        agrees = abs(diff) <= 0.5 * last_digit * (1 + 1e-9)
-        out.append((quantity, printed, format(ours, fmt),
-                    "agrees" if agrees else f"off by {diff:+{fmt}}"))
-    return table(("quantity", "chapter", "rocketlib", "to the printed digits"), out)
-
-
 def fixed(value, decimals):
     """``value`` with ``decimals`` decimals, never as "-0.000" for a tiny negative value."""
     return f"{round(value, decimals) + 0.0:.{decimals}f}"
+
+
+_MOVED_TO_BOOK = ("printed_vs_ours", "rounded")
+
+
+def __getattr__(name):
+    # Thin re-exports of the helpers that moved to rocketlib.book (imported lazily: book
+    # imports this module).
+    if name in _MOVED_TO_BOOK:
+        from rocketlib import book
+
+        return getattr(book, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
