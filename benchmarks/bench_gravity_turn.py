@@ -15,8 +15,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from gravity_turn_reference import reference_gravity_turn  # noqa: E402
 
 from rocketlib import simulate_gravity_turn  # noqa: E402
+from rocketlib.examples import EXAMPLE_13_3  # noqa: E402
 
-EXAMPLE = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
+EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
 KEYS = ("burnout_speed", "burnout_gamma_deg", "burnout_altitude", "burnout_downrange",
         "drag_loss", "gravity_loss")
 REPEATS = 50

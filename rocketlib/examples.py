@@ -188,15 +188,18 @@ class GravityTurnVehicle(SingleStageRocket):
     pitchover_altitude: float = 130.0
     pitchover_angle_deg: float = 89.85
 
-    def vehicle_inputs(self) -> dict:
+    def vehicle_inputs(self, **overrides) -> dict:
         """The vehicle as keyword arguments of :func:`rocketlib.simulate_gravity_turn`.
 
         m0, thrust, isp, mass_ratio, diameter, drag_coefficient: everything but
-        the pitchover (for :func:`rocketlib.pitchover_angle_for`, which solves for it).
+        the pitchover (for :func:`rocketlib.pitchover_angle_for`, which solves for
+        it), with any ``overrides`` (e.g. ``drag_coefficient=0.0``) applied.
         """
-        return {"m0": self.m0, "thrust": self.thrust, "isp": self.isp,
-                "mass_ratio": self.mass_ratio, "diameter": self.diameter,
-                "drag_coefficient": self.drag_coefficient}
+        inputs = {"m0": self.m0, "thrust": self.thrust, "isp": self.isp,
+                  "mass_ratio": self.mass_ratio, "diameter": self.diameter,
+                  "drag_coefficient": self.drag_coefficient}
+        inputs.update(overrides)
+        return inputs
 
     def gravity_turn_inputs(self, **overrides) -> dict:
         """All keyword arguments of :func:`rocketlib.simulate_gravity_turn` for this ascent.

@@ -37,17 +37,24 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import require_real
 from rocketlib.constants import ATM, G0, R_EARTH
+from rocketlib.examples import (
+    EXAMPLE_13_3,
+    PROBLEM_13_1,
+    PROBLEM_13_2,
+    PROBLEM_13_3,
+    PROBLEM_13_4,
+    PROBLEM_13_5,
+    PROBLEM_13_6,
+)
 from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
-    SoundingStage,
     burn_time,
     propellant_fraction,
     round_trip_vehicle,
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
-    Stage,
     burnout_velocity_limit,
     optimal_staging,
     payload_for_delta_v,
@@ -269,38 +276,26 @@ class CheckResult:
 # The exercises and their solutions (all with rocketlib)
 # ---------------------------------------------------------------------------------------------
 
-# Example 13.3's vehicle as the gravity-turn explorer starts (Fig. 13.3).
-_EXAMPLE_13_3 = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
-
-# Our Problem 13.1: a two-stage solid sounding rocket (our data).
-_P13_1_STAGES = (
-    SoundingStage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
-    SoundingStage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
-)
-_P13_1_PAYLOAD, _P13_1_COAST = 100.0, 3.0
-
-# Problem 13.2's launch vehicle.
-_P13_2_STAGES = (
-    Stage(propellant_mass=2 * 450e3, empty_mass=2 * (525e3 - 450e3), isp=290.0),
-    Stage(propellant_mass=600e3, empty_mass=30e3, isp=450.0),
-)
+# The chapter's vehicles and data sets come from rocketlib.examples.
+_EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
 
 
 def _p13_1():
-    r = staged_sounding_rocket(_P13_1_STAGES, _P13_1_PAYLOAD, [_P13_1_COAST])
+    r = staged_sounding_rocket(**PROBLEM_13_1.staged_sounding_rocket_inputs())
     return {"burnout_speed": r.burnout_speeds[1], "max_altitude": r.max_altitude}
 
 
 def _p13_2():
-    return {"payload_mass": payload_for_delta_v(launch_delta_v(300e3, 28.5, 2e3), _P13_2_STAGES)}
+    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
+    return {"payload_mass": payload_for_delta_v(dv, PROBLEM_13_2.stages)}
 
 
 def _p13_3():
-    return {"empty_mass": round_trip_vehicle(4.22e3, 4.22e3, 450.0, 3500.0, 4.0).empty_mass}
+    return {"empty_mass": round_trip_vehicle(**PROBLEM_13_3.round_trip_inputs()).empty_mass}
 
 
 def _p13_4():
-    r = restricted_staging(3, 310.0, 20e3 / (150e3 - 10e3), 10e3 / 150e3, 10e3)
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
     answers = {"n": r.mass_ratio, "delta_v": r.burnout_velocity}
     for i in range(3):
         answers[f"m_p{i + 1}"] = r.propellant_masses[i]
@@ -310,14 +305,14 @@ def _p13_4():
 
 
 def _p13_5():
-    found = extrema_on_circle(lambda x, y: (x + y) ** 2, center=(1.0, 0.0), radius=1.0)
+    found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
     maxima = sorted(e.value for e in found if e.kind == "maximum")
     minimum = min(e.value for e in found if e.kind == "minimum")
     return {"z_max": maxima[-1], "z_local_max": maxima[0], "z_min": minimum}
 
 
 def _p13_6():
-    return {"total_mass": optimal_staging(6.2e3, [300.0, 235.0], [0.2, 0.3], 10.0).total_mass}
+    return {"total_mass": optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).total_mass}
 
 
 def _e13_2_1():
@@ -377,9 +372,10 @@ def _e13_4_4():
 
 def _e13_4_5():
     def payload(latitude_deg):
-        return payload_for_delta_v(launch_delta_v(300e3, latitude_deg, 2e3), _P13_2_STAGES)
+        dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
+        return payload_for_delta_v(dv, PROBLEM_13_2.stages)
 
-    return {"payload_gain": payload(5.2) - payload(28.5)}
+    return {"payload_gain": payload(5.2) - payload(PROBLEM_13_2.latitude_deg)}
 
 
 def _e13_5_1():

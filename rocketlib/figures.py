@@ -43,6 +43,7 @@ from rocketlib._validation import (
 )
 from rocketlib.atmosphere import pressure
 from rocketlib.constants import G0
+from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
 from rocketlib.staging import (
     burnout_velocity_limit,
     mass_ratio,
@@ -512,9 +513,16 @@ class _GravityTurnPlot:
         self._show_ticks(False)
 
 
-def gravity_turn_figure(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thrust_to_weight=1.4,
-                        isp=390.0, mass_ratio=7.0, diameter=5.0, drag_coefficient=0.5,
-                        m0=68_000.0):
+# Example 13.3's vehicle (rocketlib.examples), with the thrust as the chapter's program set it,
+# T = 1.4 m0 g0: the explorer's thrust-to-weight slider starts there.
+_EX = EXAMPLE_13_3
+_TW = EXAMPLE_13_3_PROGRAM.thrust_to_weight
+
+
+def gravity_turn_figure(pitchover_altitude=_EX.pitchover_altitude,
+                        pitchover_angle_deg=_EX.pitchover_angle_deg,
+                        thrust_to_weight=_TW, isp=_EX.isp, mass_ratio=_EX.mass_ratio,
+                        diameter=_EX.diameter, drag_coefficient=_EX.drag_coefficient, m0=_EX.m0):
     """The gravity-turn ascent of Example 13.3, Fig. 13.3.
 
     Panel (a) is the trajectory, altitude against downrange distance; panel
@@ -537,7 +545,8 @@ def gravity_turn_figure(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thr
     pitchover_angle_deg : float, optional
         Flight-path angle gamma_0 set at pitchover [deg] (89.85 deg).
     thrust_to_weight : float, optional
-        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (1.4, i.e. 933.91 kN).
+        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (1.4, as the chapter's program
+        set it: 933.91 kN with m0 = 68,000 kg).
     isp : float, optional
         Specific impulse [s] (390 s).
     mass_ratio : float, optional
@@ -603,9 +612,11 @@ def _sweep(values, state_at):
 
 def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
                                  pitchover_altitudes=(50.0, 400.0),
-                                 n_points=41, pitchover_altitude=130.0, pitchover_angle_deg=89.85,
-                                 thrust_to_weight=1.4, isp=390.0, mass_ratio=7.0, diameter=5.0,
-                                 drag_coefficient=0.5, m0=68_000.0):
+                                 n_points=41, pitchover_altitude=_EX.pitchover_altitude,
+                                 pitchover_angle_deg=_EX.pitchover_angle_deg,
+                                 thrust_to_weight=_TW, isp=_EX.isp, mass_ratio=_EX.mass_ratio,
+                                 diameter=_EX.diameter, drag_coefficient=_EX.drag_coefficient,
+                                 m0=_EX.m0):
     """How burnout depends on the pitchover, for the vehicle of Example 13.3.
 
     The burnout flight-path angle and altitude against the pitchover angle

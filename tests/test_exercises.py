@@ -15,10 +15,11 @@ from gravity_turn_reference import reference_gravity_turn
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
+from rocketlib import examples
 from rocketlib.exercises import EXERCISES, UNITS, CheckResult, Exercise, Part, PartCheck, check
 
 G0, R_E, ATM = 9.81, 6378e3, 101325.0
-EXAMPLE_13_3 = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
+EXAMPLE_13_3 = examples.EXAMPLE_13_3.vehicle_inputs()
 
 
 # ---------------------------------------------------------------------------------------------

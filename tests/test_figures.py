@@ -14,9 +14,12 @@ from matplotlib._pylab_helpers import Gcf
 from matplotlib.figure import Figure
 from matplotlib.text import Text
 
-from rocketlib import G0, figures, optimal_staging, simulate_gravity_turn
+from rocketlib import G0, examples, figures, optimal_staging, simulate_gravity_turn
 
-EXAMPLE_13_3 = {"m0": 68_000.0, "isp": 390.0, "mass_ratio": 7.0, "diameter": 5.0}
+# Example 13.3's vehicle without its thrust, which the figures take as a thrust-to-weight ratio
+VEHICLE = {k: v for k, v in examples.EXAMPLE_13_3.vehicle_inputs().items() if k != "thrust"}
+M0 = VEHICLE["m0"]
+PLOT_INPUTS = {**examples.EXAMPLE_13_3.figure_inputs(), "thrust_to_weight": 1.4}
 
 # Each figure, and the unit that every axis label naming a quantity must carry. A label
 # must name one of its figure's quantities; None marks a dimensionless one (no unit).
@@ -186,7 +189,7 @@ def test_thrust_altitude_marks_the_matched_altitude():
 def test_gravity_turn_lines_end_at_the_burnout_state():
     fig = figures.gravity_turn_figure()
     plot_path, plot_q = fig.axes
-    result = simulate_gravity_turn(thrust=1.4 * 68_000 * G0, **EXAMPLE_13_3)
+    result = simulate_gravity_turn(thrust=1.4 * M0 * G0, **VEHICLE)
     path = plot_path.lines[0]
     assert path.get_xdata()[-1] == pytest.approx(result.burnout_downrange / 1e3, rel=1e-12)
     assert path.get_ydata()[-1] == pytest.approx(result.burnout_altitude / 1e3, rel=1e-12)
@@ -213,7 +216,7 @@ def test_gravity_turn_marks_max_q():
 def test_gravity_turn_that_falls_back_is_drawn_to_the_impact_with_a_message():
     # Section 13.4 notes that with a thrust-to-weight of 1.35 this vehicle falls back.
     fig = figures.gravity_turn_figure(thrust_to_weight=1.35)
-    result = simulate_gravity_turn(thrust=1.35 * 68_000 * G0, **EXAMPLE_13_3)
+    result = simulate_gravity_turn(thrust=1.35 * M0 * G0, **VEHICLE)
     assert result.impacted
     path = fig.axes[0].lines[0]
     assert path.get_ydata()[-1] == 0.0
@@ -241,13 +244,10 @@ def test_gravity_turn_programming_errors_still_raise():
 
 def test_gravity_turn_redraws_in_place():
     plot = figures._GravityTurnPlot()
-    plot.update(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thrust_to_weight=1.4,
-                isp=390.0, mass_ratio=7.0, diameter=5.0, drag_coefficient=0.5, m0=68_000.0)
+    plot.update(**PLOT_INPUTS)
     artists = list(plot.ax_path.lines)
-    plot.update(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thrust_to_weight=0.9,
-                isp=390.0, mass_ratio=7.0, diameter=5.0, drag_coefficient=0.5, m0=68_000.0)
-    plot.update(pitchover_altitude=130.0, pitchover_angle_deg=90.0, thrust_to_weight=1.4,
-                isp=390.0, mass_ratio=7.0, diameter=5.0, drag_coefficient=0.5, m0=68_000.0)
+    plot.update(**{**PLOT_INPUTS, "thrust_to_weight": 0.9})
+    plot.update(**{**PLOT_INPUTS, "pitchover_angle_deg": 90.0})
     assert list(plot.ax_path.lines) == artists
     assert plot.message.get_text() == ""
     # Straight up, the vehicle climbs above the turned ascent's 110.3 km (Example 13.3) but

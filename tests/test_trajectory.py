@@ -20,31 +20,27 @@ from rocketlib import (
     rkf45,
     simulate_gravity_turn,
 )
+from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
 
-# Example 13.3 as stated in the text (rounded inputs) ...
-EXAMPLE = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
-# ... and as the chapter's program had them: m0 = 149,912 lb * 0.4536 = 68,000.08 kg,
-# d = 196.85 in = 4.99999 m and T = 1.4 m0 g0.
-_M0_PROGRAM = 149_912 * 0.4536
-PROGRAM = dict(m0=_M0_PROGRAM, thrust=1.4 * _M0_PROGRAM * G0, isp=390.0, mass_ratio=7.0,
-               diameter=196.85 * 0.0254)
+# Example 13.3 as stated in the text (rounded inputs) and as the chapter's program had them
+# (68,000.08 kg, 4.99999 m, T = 1.4 m0 g0): rocketlib.examples.
+EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
+PROGRAM = EXAMPLE_13_3_PROGRAM.vehicle_inputs()
 
 # The chapter's printed output of Example 13.3: value and the unit of its last printed digit,
 # keyed like GravityTurnResult.in_chapter_units().
-PRINTED = {
-    "burn time [s]": (238.776, 1e-3),
-    "max q [atm]": (0.156, 1e-3),
-    "time of max q [min]": (1.110, 1e-3),
-    "speed at max q [km/s]": (0.302, 1e-3),
-    "altitude at max q [km]": (9.424, 1e-3),
-    "Mach number at max q": (0.999, 1e-3),
-    "burnout speed [km/s]": (5.737, 1e-3),
-    "burnout flight-path angle [deg]": (9.154, 1e-3),
-    "burnout altitude [km]": (110.324, 1e-3),
-    "burnout downrange [km]": (318.364, 1e-3),
-    "drag loss [km/s]": (0.298, 1e-3),
-    "gravity loss [km/s]": (1.410, 1e-3),
-}
+# (EXAMPLE_13_3.printed also has the two max-q figures the text quotes with Fig. 13.3.)
+PROGRAM_OUTPUT = ("burn time [s]", "max q [atm]", "time of max q [min]", "speed at max q [km/s]",
+                  "altitude at max q [km]", "Mach number at max q", "burnout speed [km/s]",
+                  "burnout flight-path angle [deg]", "burnout altitude [km]",
+                  "burnout downrange [km]", "drag loss [km/s]", "gravity loss [km/s]")
+PRINTED = {key: (EXAMPLE_13_3.printed[key].value, EXAMPLE_13_3.printed[key].resolution)
+           for key in PROGRAM_OUTPUT}
+
+
+def test_in_chapter_units_has_the_lines_of_the_program_output():
+    r = simulate_gravity_turn(**PROGRAM, integrator="rkf45")
+    assert tuple(r.in_chapter_units()) == PROGRAM_OUTPUT
 
 
 def test_flight_path_angle_rate_example_in_13_2():
@@ -83,12 +79,11 @@ def test_rkf45_reproduces_every_printed_value_of_example_13_3(key):
 
 
 def test_rkf45_with_the_rounded_inputs_of_the_text():
-    # With the example text's rounded inputs (68,000 kg, 933.91 kN, 5 m) the same program
-    # lands within a few units of the last printed digit; the altitude, the most sensitive,
-    # within 15 m of 110.324 km.
+    # With the example text's rounded inputs (68,000 kg, 933.913 kN, 5 m) the same program
+    # lands within a few units of the last printed digit: the burn time (m0 0.08 kg lighter)
+    # within one, the altitude, the most sensitive, within 5 m of 110.324 km.
     ours = simulate_gravity_turn(**EXAMPLE, integrator="rkf45").in_chapter_units()
-    slack = {"burnout flight-path angle [deg]": 5, "burnout altitude [km]": 15,
-             "burnout downrange [km]": 10}
+    slack = {"burn time [s]": 1, "burnout altitude [km]": 5, "burnout downrange [km]": 3}
     for key, (printed, unit) in PRINTED.items():
         assert ours[key] == pytest.approx(printed, abs=slack.get(key, 0.5) * unit), key
 
@@ -151,7 +146,7 @@ def test_losses_close_the_rocket_equation_13_26():
 def test_vertical_flight_without_drag_follows_the_rocket_equation():
     # gamma_0 = 90 deg: straight up; no drag: v = c ln(m0/m) - (gravity loss), and the
     # flight-path angle stays 90 deg with no downrange travel.
-    r = simulate_gravity_turn(**EXAMPLE, drag_coefficient=0.0, pitchover_angle_deg=90.0)
+    r = simulate_gravity_turn(**{**EXAMPLE, "drag_coefficient": 0.0}, pitchover_angle_deg=90.0)
     assert r.drag_loss == 0.0
     assert r.burnout_gamma_deg == pytest.approx(90.0, abs=1e-9)
     assert abs(r.burnout_downrange) < 1e-6
@@ -181,7 +176,8 @@ def test_result_arrays():
 def test_weak_liftoff_falls_back_to_the_ground(integrator):
     # With liftoff thrust-to-weight 1.35 and the chapter's pitchover the path bends over too
     # soon and the vehicle hits the ground before burnout: a real outcome, not bad input.
-    r = simulate_gravity_turn(**{**EXAMPLE, "thrust": 1.35 * 68_000 * G0}, integrator=integrator)
+    weak = {**EXAMPLE, "thrust": 1.35 * EXAMPLE["m0"] * G0}
+    r = simulate_gravity_turn(**weak, integrator=integrator)
     assert r.impacted
     assert 0 < r.impact_time < 238.776 * 1.4 / 1.35
     assert r.t[-1] == pytest.approx(r.impact_time)
@@ -222,8 +218,8 @@ def test_pitchover_angle_for_unreachable_target():
         ("m0", -1.0, "m0 must be > 0"),
         ("m0", math.nan, "m0 must be finite"),
         ("thrust", 0.0, "thrust must be > 0"),
-        ("thrust", 68_000 * G0, "thrust must exceed the liftoff weight"),
-        ("thrust", 0.9 * 68_000 * G0, r"thrust-to-weight 0\.9"),
+        ("thrust", EXAMPLE["m0"] * G0, "thrust must exceed the liftoff weight"),
+        ("thrust", 0.9 * EXAMPLE["m0"] * G0, r"thrust-to-weight 0\.9"),
         ("isp", -390.0, "isp must be > 0"),
         ("isp", math.inf, "isp must be finite"),
         ("mass_ratio", 1.0, "mass_ratio must be > 1"),
