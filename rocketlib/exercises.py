@@ -37,17 +37,24 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import require_real
 from rocketlib.constants import ATM, G0, R_EARTH
+from rocketlib.examples import (
+    EXAMPLE_13_3,
+    PROBLEM_13_1,
+    PROBLEM_13_2,
+    PROBLEM_13_3,
+    PROBLEM_13_4,
+    PROBLEM_13_5,
+    PROBLEM_13_6,
+)
 from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
-    SoundingStage,
     burn_time,
     propellant_fraction,
     round_trip_vehicle,
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
-    Stage,
     burnout_velocity_limit,
     optimal_staging,
     payload_for_delta_v,
@@ -197,35 +204,10 @@ class Exercise:
 
 
 def glue_exercises(section):
-    """Glue the title, question and self-check text of a section's exercises for its page.
+    """Moved to :func:`rocketlib.book.glue_exercises`; kept here for the notebooks."""
+    from rocketlib.book import glue_exercises as glue
 
-    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
-    ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
-    that :func:`check` grades against.
-
-    Parameters
-    ----------
-    section : str
-        A chapter section, e.g. ``"13.5"``.
-
-    Returns
-    -------
-    tuple of str
-        The ids glued, in registry order.
-    """
-    from IPython.display import Markdown
-    from myst_nb import glue
-
-    ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
-    if not ids:
-        sections = sorted({ex.section for ex in EXERCISES.values()})
-        raise ValueError(f"section must be one of {sections}, got {section!r}")
-    for exercise_id in ids:
-        ex = EXERCISES[exercise_id]
-        for kind, text in (("title", ex.title), ("question", ex.question),
-                           ("parts", ex.self_check_markdown())):
-            glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
-    return ids
+    return glue(section)
 
 
 @dataclass(frozen=True)
@@ -294,38 +276,26 @@ class CheckResult:
 # The exercises and their solutions (all with rocketlib)
 # ---------------------------------------------------------------------------------------------
 
-# Example 13.3's vehicle as the gravity-turn explorer starts (Fig. 13.3).
-_EXAMPLE_13_3 = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
-
-# Our Problem 13.1: a two-stage solid sounding rocket (our data).
-_P13_1_STAGES = (
-    SoundingStage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
-    SoundingStage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
-)
-_P13_1_PAYLOAD, _P13_1_COAST = 100.0, 3.0
-
-# Problem 13.2's launch vehicle.
-_P13_2_STAGES = (
-    Stage(propellant_mass=2 * 450e3, empty_mass=2 * (525e3 - 450e3), isp=290.0),
-    Stage(propellant_mass=600e3, empty_mass=30e3, isp=450.0),
-)
+# The chapter's vehicles and data sets come from rocketlib.examples.
+_EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
 
 
 def _p13_1():
-    r = staged_sounding_rocket(_P13_1_STAGES, _P13_1_PAYLOAD, [_P13_1_COAST])
+    r = staged_sounding_rocket(**PROBLEM_13_1.staged_sounding_rocket_inputs())
     return {"burnout_speed": r.burnout_speeds[1], "max_altitude": r.max_altitude}
 
 
 def _p13_2():
-    return {"payload_mass": payload_for_delta_v(launch_delta_v(300e3, 28.5, 2e3), _P13_2_STAGES)}
+    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
+    return {"payload_mass": payload_for_delta_v(dv, PROBLEM_13_2.stages)}
 
 
 def _p13_3():
-    return {"empty_mass": round_trip_vehicle(4.22e3, 4.22e3, 450.0, 3500.0, 4.0).empty_mass}
+    return {"empty_mass": round_trip_vehicle(**PROBLEM_13_3.round_trip_inputs()).empty_mass}
 
 
 def _p13_4():
-    r = restricted_staging(3, 310.0, 20e3 / (150e3 - 10e3), 10e3 / 150e3, 10e3)
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
     answers = {"n": r.mass_ratio, "delta_v": r.burnout_velocity}
     for i in range(3):
         answers[f"m_p{i + 1}"] = r.propellant_masses[i]
@@ -335,14 +305,14 @@ def _p13_4():
 
 
 def _p13_5():
-    found = extrema_on_circle(lambda x, y: (x + y) ** 2, center=(1.0, 0.0), radius=1.0)
+    found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
     maxima = sorted(e.value for e in found if e.kind == "maximum")
     minimum = min(e.value for e in found if e.kind == "minimum")
     return {"z_max": maxima[-1], "z_local_max": maxima[0], "z_min": minimum}
 
 
 def _p13_6():
-    return {"total_mass": optimal_staging(6.2e3, [300.0, 235.0], [0.2, 0.3], 10.0).total_mass}
+    return {"total_mass": optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).total_mass}
 
 
 def _e13_2_1():
@@ -363,8 +333,8 @@ def _e13_2_3():
 
 def _e13_3_1():
     return {
-        "c_sea_level": effective_exhaust_velocity(250.0, 2800.0, 70e3, ATM, 1.2),
-        "c_vacuum": effective_exhaust_velocity(250.0, 2800.0, 70e3, 0.0, 1.2),
+        "c_sea_level": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2),
+        "c_vacuum": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2),
     }
 
 
@@ -373,14 +343,15 @@ def _e13_3_2():
 
 
 def _e13_3_3():
-    vacuum = thrust(250.0, 2800.0, 70e3, 0.0, 1.2)
-    return {"thrust_gain": vacuum - thrust(250.0, 2800.0, 70e3, ATM, 1.2)}
+    vacuum = thrust(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2)
+    return {"thrust_gain": vacuum - thrust(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2)}
 
 
 def _e13_4_1():
     fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
+    n = 1 / (1 - fraction)  # Eq. (13.29)
     return {"propellant_fraction": fraction,
-            "burn_time": burn_time(320.0, 1 / (1 - fraction), 0.8)}  # n from Eq. (13.29)
+            "burn_time": burn_time(320.0, mass_ratio=n, thrust_to_weight=0.8)}
 
 
 def _e13_4_2():
@@ -402,14 +373,16 @@ def _e13_4_4():
 
 def _e13_4_5():
     def payload(latitude_deg):
-        return payload_for_delta_v(launch_delta_v(300e3, latitude_deg, 2e3), _P13_2_STAGES)
+        dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
+        return payload_for_delta_v(dv, PROBLEM_13_2.stages)
 
-    return {"payload_gain": payload(5.2) - payload(28.5)}
+    return {"payload_gain": payload(5.2) - payload(PROBLEM_13_2.latitude_deg)}
 
 
 def _e13_5_1():
     def speed(n):
-        return restricted_staging(n, 300.0, 0.10, 0.02, 1.0).burnout_velocity
+        return restricted_staging(n, isp=300.0, structural_ratio=0.10, payload_fraction=0.02,
+                                  payload_mass=1.0).burnout_velocity
 
     n = 1
     while speed(n + 1) >= 1.01 * speed(n):
@@ -419,7 +392,8 @@ def _e13_5_1():
 
 def _e13_5_2():
     # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
-    per_second = restricted_staging(1, 1.0, 0.08, 0.02, 1.0).burnout_velocity
+    per_second = restricted_staging(1, isp=1.0, structural_ratio=0.08, payload_fraction=0.02,
+                                    payload_mass=1.0).burnout_velocity
     return {"isp": 9.3e3 / per_second}
 
 
@@ -429,9 +403,11 @@ def _e13_5_3():
 
 def _e13_5_4():
     n = 1
-    while restricted_staging(n, 400.0, 0.10, 0.02, 1.0).burnout_velocity < 12e3:
+    while restricted_staging(n, isp=400.0, structural_ratio=0.10, payload_fraction=0.02,
+                              payload_mass=1.0).burnout_velocity < 12e3:
         n += 1
-    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, 0.10, 0.02)}
+    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, structural_ratio=0.10,
+                                                                 payload_fraction=0.02)}
 
 
 def _e13_5_5():
@@ -440,12 +416,12 @@ def _e13_5_5():
 
 
 def _e13_6_1():
-    r = optimal_staging(9e3, [300.0, 450.0], [0.10, 0.15], 5000.0)
+    r = optimal_staging(9e3, isp=[300.0, 450.0], structural_ratio=[0.10, 0.15], payload_mass=5000.0)
     return {"total_mass": r.total_mass, "n1": r.mass_ratios[0]}
 
 
 def _e13_6_2():
-    r = optimal_staging(9e3, [450.0, 300.0], [0.15, 0.10], 5000.0)
+    r = optimal_staging(9e3, isp=[450.0, 300.0], structural_ratio=[0.15, 0.10], payload_mass=5000.0)
     return {"total_mass": r.total_mass, "step_mass_1": r.step_masses[0]}
 
 

@@ -43,6 +43,7 @@ from rocketlib._validation import (
 )
 from rocketlib.atmosphere import pressure
 from rocketlib.constants import G0
+from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
 from rocketlib.staging import (
     burnout_velocity_limit,
     mass_ratio,
@@ -357,9 +358,9 @@ def thrust_altitude_figure(mdot=244.1, c_a=4000.0, p_e=73e3, A_e=1.5, max_altitu
     """
     max_altitude = require_positive("max_altitude", max_altitude)
     h = np.linspace(0.0, max_altitude, 401)
-    total = thrust(mdot, c_a, p_e, pressure(h), A_e) / 1e3
-    jet = thrust(mdot, c_a) / 1e3
-    vacuum = thrust(mdot, c_a, p_e, 0.0, A_e) / 1e3
+    total = thrust(mdot, c_a=c_a, p_e=p_e, p_a=pressure(h), A_e=A_e) / 1e3
+    jet = thrust(mdot, c_a=c_a) / 1e3
+    vacuum = thrust(mdot, c_a=c_a, p_e=p_e, p_a=0.0, A_e=A_e) / 1e3
 
     fig = _figure(3.4)
     ax = fig.add_subplot()
@@ -512,9 +513,16 @@ class _GravityTurnPlot:
         self._show_ticks(False)
 
 
-def gravity_turn_figure(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thrust_to_weight=1.4,
-                        isp=390.0, mass_ratio=7.0, diameter=5.0, drag_coefficient=0.5,
-                        m0=68_000.0):
+# Example 13.3's vehicle (rocketlib.examples), with the thrust as the chapter's program set it,
+# T = 1.4 m0 g0: the explorer's thrust-to-weight slider starts there.
+_EX = EXAMPLE_13_3
+_TW = EXAMPLE_13_3_PROGRAM.thrust_to_weight
+
+
+def gravity_turn_figure(pitchover_altitude=_EX.pitchover_altitude,
+                        pitchover_angle_deg=_EX.pitchover_angle_deg,
+                        thrust_to_weight=_TW, isp=_EX.isp, mass_ratio=_EX.mass_ratio,
+                        diameter=_EX.diameter, drag_coefficient=_EX.drag_coefficient, m0=_EX.m0):
     """The gravity-turn ascent of Example 13.3, Fig. 13.3.
 
     Panel (a) is the trajectory, altitude against downrange distance; panel
@@ -537,7 +545,8 @@ def gravity_turn_figure(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thr
     pitchover_angle_deg : float, optional
         Flight-path angle gamma_0 set at pitchover [deg] (89.85 deg).
     thrust_to_weight : float, optional
-        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (1.4, i.e. 933.91 kN).
+        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (1.4, as the chapter's program
+        set it: 933.91 kN with m0 = 68,000 kg).
     isp : float, optional
         Specific impulse [s] (390 s).
     mass_ratio : float, optional
@@ -603,9 +612,11 @@ def _sweep(values, state_at):
 
 def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
                                  pitchover_altitudes=(50.0, 400.0),
-                                 n_points=41, pitchover_altitude=130.0, pitchover_angle_deg=89.85,
-                                 thrust_to_weight=1.4, isp=390.0, mass_ratio=7.0, diameter=5.0,
-                                 drag_coefficient=0.5, m0=68_000.0):
+                                 n_points=41, pitchover_altitude=_EX.pitchover_altitude,
+                                 pitchover_angle_deg=_EX.pitchover_angle_deg,
+                                 thrust_to_weight=_TW, isp=_EX.isp, mass_ratio=_EX.mass_ratio,
+                                 diameter=_EX.diameter, drag_coefficient=_EX.drag_coefficient,
+                                 m0=_EX.m0):
     """How burnout depends on the pitchover, for the vehicle of Example 13.3.
 
     The burnout flight-path angle and altitude against the pitchover angle
@@ -810,10 +821,12 @@ class _StageCountPlot:
         max_stages = require_int_at_least("max_stages", max_stages, 1)
         stages = np.arange(1, max_stages + 1)
         speed = np.array([
-            restricted_staging(n, isp, structural_ratio, payload_fraction, 1.0).burnout_velocity
+            restricted_staging(n, isp=isp, structural_ratio=structural_ratio,
+                               payload_fraction=payload_fraction, payload_mass=1.0).burnout_velocity
             for n in stages
         ]) / 1e3
-        limit = burnout_velocity_limit(isp, structural_ratio, payload_fraction) / 1e3
+        limit = burnout_velocity_limit(isp, structural_ratio=structural_ratio,
+                                       payload_fraction=payload_fraction) / 1e3
         self.speed_line.set_data(stages, speed)
         self.limit_line.set_ydata([limit, limit])
         self.limit_text.xy = (0.98, limit)
@@ -1101,7 +1114,8 @@ def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10,
 
     def optimal_mass(speed):
         try:
-            return optimal_staging(speed, isp, eps, payload_mass).total_mass
+            return optimal_staging(speed, isp=isp, structural_ratio=eps,
+                                   payload_mass=payload_mass).total_mass
         except InfeasibleDesignError:
             return np.nan
 
@@ -1109,7 +1123,8 @@ def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10,
     optimal = np.array([optimal_mass(v) for v in speeds])
     mean_isp, mean_eps = float(np.mean(isp)), float(np.mean(eps))
     # Restricted staging, traced by its payload fraction: the burnout speed falls as it grows.
-    restricted = [restricted_staging(n_stages, mean_isp, mean_eps, pi, payload_mass)
+    restricted = [restricted_staging(n_stages, isp=mean_isp, structural_ratio=mean_eps,
+                                     payload_fraction=pi, payload_mass=payload_mass)
                   for pi in np.geomspace(0.999, 1e-6, 600)]
     restricted_speed = np.array([r.burnout_velocity for r in restricted])
     restricted_mass = np.array([r.total_mass for r in restricted])
