@@ -39,7 +39,7 @@ def _finite_array(name, values):
     return array
 
 
-def density(altitude, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
+def density(altitude, *, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     """Air density of the exponential atmosphere, Example 13.3 Eq. (h).
 
     Parameters

@@ -333,8 +333,8 @@ def _e13_2_3():
 
 def _e13_3_1():
     return {
-        "c_sea_level": effective_exhaust_velocity(250.0, 2800.0, 70e3, ATM, 1.2),
-        "c_vacuum": effective_exhaust_velocity(250.0, 2800.0, 70e3, 0.0, 1.2),
+        "c_sea_level": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2),
+        "c_vacuum": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2),
     }
 
 
@@ -343,14 +343,15 @@ def _e13_3_2():
 
 
 def _e13_3_3():
-    vacuum = thrust(250.0, 2800.0, 70e3, 0.0, 1.2)
-    return {"thrust_gain": vacuum - thrust(250.0, 2800.0, 70e3, ATM, 1.2)}
+    vacuum = thrust(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2)
+    return {"thrust_gain": vacuum - thrust(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2)}
 
 
 def _e13_4_1():
     fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
+    n = 1 / (1 - fraction)  # Eq. (13.29)
     return {"propellant_fraction": fraction,
-            "burn_time": burn_time(320.0, 1 / (1 - fraction), 0.8)}  # n from Eq. (13.29)
+            "burn_time": burn_time(320.0, mass_ratio=n, thrust_to_weight=0.8)}
 
 
 def _e13_4_2():
@@ -380,7 +381,8 @@ def _e13_4_5():
 
 def _e13_5_1():
     def speed(n):
-        return restricted_staging(n, 300.0, 0.10, 0.02, 1.0).burnout_velocity
+        return restricted_staging(n, isp=300.0, structural_ratio=0.10, payload_fraction=0.02,
+                                  payload_mass=1.0).burnout_velocity
 
     n = 1
     while speed(n + 1) >= 1.01 * speed(n):
@@ -390,7 +392,8 @@ def _e13_5_1():
 
 def _e13_5_2():
     # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
-    per_second = restricted_staging(1, 1.0, 0.08, 0.02, 1.0).burnout_velocity
+    per_second = restricted_staging(1, isp=1.0, structural_ratio=0.08, payload_fraction=0.02,
+                                    payload_mass=1.0).burnout_velocity
     return {"isp": 9.3e3 / per_second}
 
 
@@ -400,9 +403,11 @@ def _e13_5_3():
 
 def _e13_5_4():
     n = 1
-    while restricted_staging(n, 400.0, 0.10, 0.02, 1.0).burnout_velocity < 12e3:
+    while restricted_staging(n, isp=400.0, structural_ratio=0.10, payload_fraction=0.02,
+                              payload_mass=1.0).burnout_velocity < 12e3:
         n += 1
-    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, 0.10, 0.02)}
+    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, structural_ratio=0.10,
+                                                                 payload_fraction=0.02)}
 
 
 def _e13_5_5():
@@ -411,12 +416,12 @@ def _e13_5_5():
 
 
 def _e13_6_1():
-    r = optimal_staging(9e3, [300.0, 450.0], [0.10, 0.15], 5000.0)
+    r = optimal_staging(9e3, isp=[300.0, 450.0], structural_ratio=[0.10, 0.15], payload_mass=5000.0)
     return {"total_mass": r.total_mass, "n1": r.mass_ratios[0]}
 
 
 def _e13_6_2():
-    r = optimal_staging(9e3, [450.0, 300.0], [0.15, 0.10], 5000.0)
+    r = optimal_staging(9e3, isp=[450.0, 300.0], structural_ratio=[0.15, 0.10], payload_mass=5000.0)
     return {"total_mass": r.total_mass, "step_mass_1": r.step_masses[0]}
 
 

@@ -358,9 +358,9 @@ def thrust_altitude_figure(mdot=244.1, c_a=4000.0, p_e=73e3, A_e=1.5, max_altitu
     """
     max_altitude = require_positive("max_altitude", max_altitude)
     h = np.linspace(0.0, max_altitude, 401)
-    total = thrust(mdot, c_a, p_e, pressure(h), A_e) / 1e3
-    jet = thrust(mdot, c_a) / 1e3
-    vacuum = thrust(mdot, c_a, p_e, 0.0, A_e) / 1e3
+    total = thrust(mdot, c_a=c_a, p_e=p_e, p_a=pressure(h), A_e=A_e) / 1e3
+    jet = thrust(mdot, c_a=c_a) / 1e3
+    vacuum = thrust(mdot, c_a=c_a, p_e=p_e, p_a=0.0, A_e=A_e) / 1e3
 
     fig = _figure(3.4)
     ax = fig.add_subplot()
@@ -821,10 +821,12 @@ class _StageCountPlot:
         max_stages = require_int_at_least("max_stages", max_stages, 1)
         stages = np.arange(1, max_stages + 1)
         speed = np.array([
-            restricted_staging(n, isp, structural_ratio, payload_fraction, 1.0).burnout_velocity
+            restricted_staging(n, isp=isp, structural_ratio=structural_ratio,
+                               payload_fraction=payload_fraction, payload_mass=1.0).burnout_velocity
             for n in stages
         ]) / 1e3
-        limit = burnout_velocity_limit(isp, structural_ratio, payload_fraction) / 1e3
+        limit = burnout_velocity_limit(isp, structural_ratio=structural_ratio,
+                                       payload_fraction=payload_fraction) / 1e3
         self.speed_line.set_data(stages, speed)
         self.limit_line.set_ydata([limit, limit])
         self.limit_text.xy = (0.98, limit)
@@ -1112,7 +1114,8 @@ def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10,
 
     def optimal_mass(speed):
         try:
-            return optimal_staging(speed, isp, eps, payload_mass).total_mass
+            return optimal_staging(speed, isp=isp, structural_ratio=eps,
+                                   payload_mass=payload_mass).total_mass
         except InfeasibleDesignError:
             return np.nan
 
@@ -1120,7 +1123,8 @@ def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10,
     optimal = np.array([optimal_mass(v) for v in speeds])
     mean_isp, mean_eps = float(np.mean(isp)), float(np.mean(eps))
     # Restricted staging, traced by its payload fraction: the burnout speed falls as it grows.
-    restricted = [restricted_staging(n_stages, mean_isp, mean_eps, pi, payload_mass)
+    restricted = [restricted_staging(n_stages, isp=mean_isp, structural_ratio=mean_eps,
+                                     payload_fraction=pi, payload_mass=payload_mass)
                   for pi in np.geomspace(0.999, 1e-6, 600)]
     restricted_speed = np.array([r.burnout_velocity for r in restricted])
     restricted_mass = np.array([r.total_mass for r in restricted])

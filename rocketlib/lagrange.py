@@ -61,7 +61,7 @@ def _evaluate(function, x, y):
     return values
 
 
-def extrema_on_circle(function, center=(0.0, 0.0), radius=1.0, samples=3600):
+def extrema_on_circle(function, *, center=(0.0, 0.0), radius=1.0, samples=3600):
     """Local extrema of f(x, y) on the circle (x - a)^2 + (y - b)^2 = r^2, Eqs. (13.65)-(13.66).
 
     Parameters

@@ -81,7 +81,7 @@ def surface_rotation_speed(latitude_deg):
     return OMEGA_EARTH * R_EARTH * math.cos(math.radians(phi))
 
 
-def launch_delta_v(orbit_altitude, latitude_deg, losses):
+def launch_delta_v(orbit_altitude, *, latitude_deg, losses):
     """Delta-v a due-east launch into a circular orbit must supply, Eq. (13.26) budget.
 
     ``dv = v_c - omega_E R_E cos(phi) + losses``: the rocket equation's ideal

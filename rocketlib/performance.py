@@ -44,7 +44,7 @@ from rocketlib.constants import G0
 from rocketlib.thrust import exhaust_velocity
 
 
-def delta_v(isp, m0, mf):
+def delta_v(isp, *, m0, mf):
     """Speed gained in field-free space, the rocket equation, Eq. (13.28).
 
     ``dv = Isp g0 ln(m0 / mf)`` (no drag or gravity loss).
@@ -93,7 +93,7 @@ def propellant_fraction(delta_v, isp):
     return -math.expm1(-delta_v / exhaust_velocity(isp))
 
 
-def burn_time(isp, mass_ratio, thrust_to_weight):
+def burn_time(isp, *, mass_ratio, thrust_to_weight):
     """Duration of a constant-thrust burn, Eq. (13.25).
 
     ``dt = (n - 1)/n * Isp / (T/(m0 g0))``.
@@ -198,7 +198,7 @@ class SoundingRocketResult:
         )
 
 
-def sounding_rocket(m0, mf, mdot, isp):
+def sounding_rocket(m0, *, mf, mdot, isp):
     """Burnout and apogee of a vertical sounding rocket, Example 13.1.
 
     There is no drag, gravity keeps its sea-level value g0 at every height, and
@@ -350,7 +350,7 @@ def _ground_error(coasts, where):
     )
 
 
-def staged_sounding_rocket(stages, payload_mass, coast_times=()):
+def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
     """Vertical flight of a staged sounding rocket, drag-free under constant gravity.
 
     Stage 1 burns with the whole vehicle (all stages plus payload) and is dropped
@@ -484,7 +484,7 @@ class RoundTripResult:
     return_mass_ratio: float
 
 
-def round_trip_vehicle(delta_v_out, delta_v_back, isp, payload_mass, propellant_ratio):
+def round_trip_vehicle(delta_v_out, *, delta_v_back, isp, payload_mass, propellant_ratio):
     """Size a vehicle that delivers a payload and returns, Eq. (13.29) on each leg.
 
     The vehicle is fuelled for the whole trip at the start (cf. Problem 13.3, a

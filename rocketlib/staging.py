@@ -132,7 +132,7 @@ def payload_ratio(mass_ratio, structural_ratio):
     return (1 - eps * n) / (n - 1)
 
 
-def burnout_velocity_limit(isp, structural_ratio, payload_fraction):
+def burnout_velocity_limit(isp, *, structural_ratio, payload_fraction):
     """Burnout speed of infinitely many similar stages, Eq. (13.61).
 
     ``v_bo)_inf = Isp g0 (1 - eps) ln(1 / pi_PL)``; no number of restricted
@@ -230,7 +230,7 @@ class RestrictedStagingResult:
         return table(("stage", "m0)i [kg]", "m_E)i [kg]", "m_p)i [kg]"), rows)
 
 
-def restricted_staging(n_stages, isp, structural_ratio, payload_fraction, payload_mass):
+def restricted_staging(n_stages, *, isp, structural_ratio, payload_fraction, payload_mass):
     """Burnout speed and stage masses of N similar stages, Eqs. (13.40)-(13.59).
 
     All N stages share one specific impulse, one structural ratio and one
@@ -402,7 +402,7 @@ def _stack(step_factor, payload_mass):
     return above, above_next, step_factor * above_next
 
 
-def step_masses(mass_ratios, structural_ratio, payload_mass):
+def step_masses(mass_ratios, *, structural_ratio, payload_mass):
     """Step masses of a tandem vehicle with chosen stage mass ratios, Eq. (13.88).
 
     From the top of the stack down, ``m_i = (n_i - 1)/(1 - n_i eps_i)`` times
@@ -439,7 +439,7 @@ def step_masses(mass_ratios, structural_ratio, payload_mass):
     return frozen_array(_stack((n - 1) / (1 - n * eps), m_pl)[2])
 
 
-def optimal_staging(burnout_velocity, isp, structural_ratio, payload_mass):
+def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     """Minimum-mass N-stage vehicle for a burnout speed, Eqs. (13.85)-(13.93).
 
     Solves Eq. (13.86), ``sum_i c_i ln((c_i eta - 1) / (c_i eps_i eta)) = v_bo``,

@@ -37,7 +37,7 @@ def _scalar_or_array(value):
     return float(value) if np.ndim(value) == 0 else value
 
 
-def thrust(mdot, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
+def thrust(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
     """Rocket thrust, jet thrust plus pressure thrust, Eq. (13.16).
 
     ``T = mdot c_a + (p_e - p_a) A_e``.
@@ -70,7 +70,7 @@ def thrust(mdot, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
     return _scalar_or_array(mdot * c_a + (p_e - p_a) * A_e)
 
 
-def effective_exhaust_velocity(mdot, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
+def effective_exhaust_velocity(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
     """Effective exhaust velocity, Eq. (13.18).
 
     ``c = c_a + (p_e - p_a) A_e / mdot``, so that the thrust is ``T = mdot c``

@@ -463,6 +463,7 @@ def _simulate_adaptive(veh):
 
 def simulate_gravity_turn(
     m0,
+    *,
     thrust,
     isp,
     mass_ratio,

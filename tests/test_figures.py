@@ -383,7 +383,7 @@ def test_staging_comparison_stops_where_no_optimum_exists():
     speeds, masses = ax.lines[0].get_xdata(), ax.lines[0].get_ydata()
     assert np.isnan(masses[0])  # at 4 km/s the optimum gives a stage no propellant
     with pytest.raises(ValueError, match="use fewer stages"):
-        optimal_staging(4e3, [400, 350, 300], [0.10, 0.15, 0.20], 5000)
+        optimal_staging(**examples.EXAMPLE_13_7.optimal_staging_inputs(burnout_velocity=4e3))
     assert np.isfinite(masses[-1])
     assert speeds[-1] == pytest.approx(14.0)
 

@@ -21,12 +21,10 @@ from rocketlib import (
     sounding_rocket,
     staged_sounding_rocket,
 )
+from rocketlib.examples import EXAMPLE_13_2
 
-# Example 13.2: m0 = 68,000 kg, n = 7, Isp = 390 s, T = 933.91 kN.
-M0 = 68_000.0
-MF = M0 / 7
-ISP = 390.0
-MDOT = mass_flow_rate(933.91e3, ISP)
+# Example 13.2: m0 = 68,000 kg, n = 7, Isp = 390 s, T = 933.91 kN (rocketlib.examples).
+M0, MF, MDOT, ISP = EXAMPLE_13_2.sounding_rocket_inputs().values()
 
 
 @pytest.fixture(scope="module")
@@ -35,6 +33,11 @@ def example_13_2():
 
 
 # --- Example 13.2, printed values -------------------------------------------------------------
+
+
+def test_example_13_2_inputs_are_keywords_of_sounding_rocket():
+    assert list(EXAMPLE_13_2.sounding_rocket_inputs()) == ["m0", "mf", "mdot", "isp"]
+    assert MDOT == mass_flow_rate(EXAMPLE_13_2.thrust, isp=ISP)
 
 
 def test_example_13_2_burnout_mass_and_flow():
@@ -100,12 +103,12 @@ def test_sounding_result_is_frozen(example_13_2):
 def test_example_13_3_burn_time():
     # Chapter 13, Example 13.3 program output: "Burn time = 238.776 s" (n = 7, Isp = 390 s,
     # T/W = 1.4 at liftoff)
-    assert burn_time(390, 7, 1.4) == pytest.approx(238.776, abs=5e-4)
+    assert burn_time(390, mass_ratio=7, thrust_to_weight=1.4) == pytest.approx(238.776, abs=5e-4)
 
 
 def test_burn_time_agrees_with_example_13_1_eq_b(example_13_2):
     # Eq. (13.25) and Example 13.1, Eq. (b), are the same burn time.
-    t = burn_time(ISP, M0 / MF, example_13_2.thrust_to_weight)
+    t = burn_time(ISP, mass_ratio=M0 / MF, thrust_to_weight=example_13_2.thrust_to_weight)
     assert t == pytest.approx(example_13_2.burnout_time, rel=1e-13)
 
 
@@ -115,13 +118,13 @@ def test_burn_time_agrees_with_example_13_1_eq_b(example_13_2):
 def test_eq_13_39_text_example():
     # Chapter 13, after Eq. (13.39): eps = 0.1, lambda = 0.05 gives n = 1.05/0.15 = 7 and
     # "Isp = 300 s ... would provide dv = 5.7 km/s"
-    assert delta_v(300, 1.05, 0.15) / 1e3 == pytest.approx(5.7, abs=0.05)
+    assert delta_v(300, m0=1.05, mf=0.15) / 1e3 == pytest.approx(5.7, abs=0.05)
 
 
 def test_example_13_4a_single_stage_burnout_speed():
     # Chapter 13, Example 13.4(a): m0 = 200,000 kg, mE = 28,500 kg, mPL = 10,000 kg,
     # Isp = 350 s -> v_bo = 5.657 km/s
-    assert delta_v(350, 200_000, 28_500 + 10_000) / 1e3 == pytest.approx(5.657, abs=0.0005)
+    assert delta_v(350, m0=200_000, mf=28_500 + 10_000) / 1e3 == pytest.approx(5.657, abs=0.0005)
 
 
 def test_example_13_4a_propellant_fraction():
@@ -137,7 +140,7 @@ def test_example_13_4b_two_stage_burnout_speed():
     m1_bo = 200_000 - 131_990
     m2_0 = m1_bo - 23_292
     m2_bo = m2_0 - 29_513
-    v = delta_v(350, 200_000, m1_bo) + delta_v(350, m2_0, m2_bo)
+    v = delta_v(350, m0=200_000, mf=m1_bo) + delta_v(350, m0=m2_0, mf=m2_bo)
     assert v == pytest.approx(7407, abs=1.0)
 
 
@@ -153,7 +156,7 @@ def test_propellant_fraction_of_zero_delta_v_is_zero():
 )
 def test_delta_v_and_propellant_fraction_are_inverse(isp, m0, n):
     mf = m0 / n
-    dv = delta_v(isp, m0, mf)
+    dv = delta_v(isp, m0=m0, mf=mf)
     assert propellant_fraction(dv, isp) == pytest.approx((m0 - mf) / m0, rel=1e-12)
 
 
@@ -167,8 +170,9 @@ def test_delta_v_and_propellant_fraction_are_inverse(isp, m0, n):
 def test_delta_v_is_additive_over_two_burns(isp, m0, n1, n2):
     m1 = m0 / n1
     mf = m1 / n2
-    total = delta_v(isp, m0, mf)
-    assert delta_v(isp, m0, m1) + delta_v(isp, m1, mf) == pytest.approx(total, rel=1e-12)
+    total = delta_v(isp, m0=m0, mf=mf)
+    two_burns = delta_v(isp, m0=m0, mf=m1) + delta_v(isp, m0=m1, mf=mf)
+    assert two_burns == pytest.approx(total, rel=1e-12)
 
 
 # --- Example 13.1 checked against a numerical integration ------------------------------------
@@ -243,7 +247,7 @@ def test_example_13_1b_max_altitude_increases_with_flow_rate():
     c = ISP * G0
     minimum = M0 * G0 / c  # thrust = liftoff weight
     flows = minimum * np.geomspace(1.001, 1e6, 60)
-    h = [sounding_rocket(M0, MF, mdot, ISP).max_altitude for mdot in flows]
+    h = [sounding_rocket(M0, mf=MF, mdot=mdot, isp=ISP).max_altitude for mdot in flows]
     assert np.all(np.diff(h) > 0)
 
 
@@ -254,10 +258,11 @@ def test_example_13_1b_mortar_shell_limit():
     limit = c**2 * math.log(7) ** 2 / (2 * G0)
     previous_gap = math.inf
     for mdot in (1e4, 1e6, 1e8, 1e10):
-        gap = limit - sounding_rocket(M0, MF, mdot, ISP).max_altitude
+        gap = limit - sounding_rocket(M0, mf=MF, mdot=mdot, isp=ISP).max_altitude
         assert 0 < gap < previous_gap
         previous_gap = gap
-    assert sounding_rocket(M0, MF, 1e10, ISP).max_altitude == pytest.approx(limit, rel=1e-6)
+    shell = sounding_rocket(M0, mf=MF, mdot=1e10, isp=ISP)
+    assert shell.max_altitude == pytest.approx(limit, rel=1e-6)
 
 
 @settings(max_examples=50, deadline=None)
@@ -270,8 +275,8 @@ def test_example_13_1b_mortar_shell_limit():
 def test_max_altitude_increases_with_flow_rate_property(isp, n, excess, factor):
     m0 = 1000.0
     mdot = excess * m0 * G0 / (isp * G0)
-    low = sounding_rocket(m0, m0 / n, mdot, isp).max_altitude
-    high = sounding_rocket(m0, m0 / n, mdot * factor, isp).max_altitude
+    low = sounding_rocket(m0, mf=m0 / n, mdot=mdot, isp=isp).max_altitude
+    high = sounding_rocket(m0, mf=m0 / n, mdot=mdot * factor, isp=isp).max_altitude
     assert high > low
 
 
@@ -281,9 +286,9 @@ def test_max_altitude_increases_with_flow_rate_property(isp, n, excess, factor):
 def test_no_liftoff_names_mdot_and_minimum():
     # Thrust = weight when mdot c = m0 g0, i.e. mdot = m0 / Isp = 68,000 / 390 = 174.358974 kg/s
     with pytest.raises(ValueError, match=r"mdot must be > 174\.359 kg/s.*does not lift off"):
-        sounding_rocket(M0, MF, 68_000 / 390, ISP)
+        sounding_rocket(M0, mf=MF, mdot=68_000 / 390, isp=ISP)
     with pytest.raises(ValueError, match="mdot"):
-        sounding_rocket(M0, MF, 100.0, ISP)
+        sounding_rocket(M0, mf=MF, mdot=100.0, isp=ISP)
 
 
 BAD_POSITIVE = [0.0, -5.0, math.nan, math.inf, True, "1", None]
@@ -301,7 +306,7 @@ def test_sounding_rocket_rejects_bad_input(name, bad):
 @pytest.mark.parametrize("mf", [M0, 2 * M0])
 def test_sounding_rocket_rejects_mf_not_below_m0(mf):
     with pytest.raises(ValueError, match=r"mf must be < m0 = 68000\.0"):
-        sounding_rocket(M0, mf, MDOT, ISP)
+        sounding_rocket(M0, mf=mf, mdot=MDOT, isp=ISP)
 
 
 # --- delta_v, propellant_fraction, burn_time: bad input ----------------------------------------
@@ -319,7 +324,7 @@ def test_delta_v_rejects_bad_input(name, bad):
 @pytest.mark.parametrize("mf", [100.0, 150.0])
 def test_delta_v_rejects_mf_not_below_m0(mf):
     with pytest.raises(ValueError, match="mf must be < m0"):
-        delta_v(300.0, 100.0, mf)
+        delta_v(300.0, m0=100.0, mf=mf)
 
 
 @pytest.mark.parametrize(
@@ -349,7 +354,7 @@ def test_burn_time_rejects_bad_input(name, bad):
 
 def test_burn_time_message_states_the_bound():
     with pytest.raises(ValueError, match=r"mass_ratio must be > 1, got 1\.0"):
-        burn_time(390, 1.0, 1.4)
+        burn_time(390, mass_ratio=1.0, thrust_to_weight=1.4)
 
 
 # --- Staged sounding rocket --------------------------------------------------------------------
@@ -373,10 +378,10 @@ def _burns(stages, payload_mass):
 
 def test_single_stage_reduces_exactly_to_sounding_rocket():
     # masses exact in binary, so that stage + payload sums to m0 without round-off
-    m0, mf, payload = 68_000.0, 9_714.25, 1_000.0
+    m0, mf, payload = M0, 9_714.25, 1_000.0
     stage = SoundingStage(propellant_mass=m0 - mf, empty_mass=mf - payload, isp=ISP, mdot=MDOT)
-    staged = staged_sounding_rocket([stage], payload)
-    single = sounding_rocket(m0, mf, MDOT, ISP)
+    staged = staged_sounding_rocket([stage], payload_mass=payload)
+    single = sounding_rocket(m0, mf=mf, mdot=MDOT, isp=ISP)
     assert staged.ignition_times.tolist() == [0.0]
     assert staged.burnout_times.tolist() == [single.burnout_time]
     assert staged.burnout_altitudes.tolist() == [single.burnout_altitude]
@@ -389,7 +394,7 @@ def test_single_stage_example_13_2():
     # Chapter 13, Example 13.2 as a one-stage staged rocket (payload in the empty mass):
     # t_bo = 238.8 s, h_bo = 337.6 km, v_bo = 5.102 km/s, h_max = 1664.6 km
     stage = SoundingStage(propellant_mass=M0 - MF, empty_mass=MF, isp=ISP, mdot=MDOT)
-    r = staged_sounding_rocket((stage,), 0.0)
+    r = staged_sounding_rocket((stage,), payload_mass=0.0)
     assert r.burnout_times[0] == pytest.approx(238.8, abs=0.05)
     assert r.burnout_altitudes[0] / 1e3 == pytest.approx(337.6, abs=0.05)
     assert r.burnout_speeds[0] / 1e3 == pytest.approx(5.102, abs=0.0005)
@@ -397,7 +402,7 @@ def test_single_stage_example_13_2():
 
 
 def _check_against_integration(stages, payload, coasts):
-    r = staged_sounding_rocket(stages, payload, coasts)
+    r = staged_sounding_rocket(stages, payload_mass=payload, coast_times=coasts)
     m0, burns = _burns(stages, payload)
     burnouts, ignitions, (h_max, t_max) = _integrate_vertical_flight(m0, burns, coasts)
     t_bo, h_bo, v_bo = np.array(burnouts).T
@@ -449,11 +454,11 @@ def test_falling_to_the_ground_before_last_burnout(coast):
     # 250 s: below ground at ignition; 218 s: ~0.3 km up at ~1.1 km/s down, and stage 2 cannot
     # stop the fall before the ground.
     with pytest.raises(ValueError, match="coast_times"):
-        staged_sounding_rocket(TWO_STAGE, 0.0, [coast])
+        staged_sounding_rocket(TWO_STAGE, payload_mass=0.0, coast_times=[coast])
 
 
 def test_staged_result_arrays_and_summary():
-    r = staged_sounding_rocket(TWO_STAGE, 0.0, [3.0])
+    r = staged_sounding_rocket(TWO_STAGE, payload_mass=0.0, coast_times=[3.0])
     assert isinstance(r, StagedSoundingResult)
     assert r.burnout_times.shape == (2,)
     assert r.ignition_times[1] == pytest.approx(r.burnout_times[0] + 3.0, rel=1e-15)
@@ -467,37 +472,37 @@ def test_staged_result_arrays_and_summary():
 def test_upper_stage_thrust_below_weight_names_the_stage():
     weak = dataclasses.replace(TWO_STAGE[1], mdot=0.1)
     with pytest.raises(ValueError, match=r"stages\[1\]\.mdot must be >"):
-        staged_sounding_rocket([TWO_STAGE[0], weak], 0.0, [3.0])
+        staged_sounding_rocket([TWO_STAGE[0], weak], payload_mass=0.0, coast_times=[3.0])
 
 
 def test_first_stage_thrust_below_weight_names_the_stage():
     # liftoff weight = thrust at mdot = m0 / Isp = 249.5 kg / 300 s = 0.831667 kg/s
     weak = dataclasses.replace(TWO_STAGE[0], mdot=0.83)
     with pytest.raises(ValueError, match=r"stages\[0\]\.mdot must be > 0\.831667 kg/s.*lift off"):
-        staged_sounding_rocket([weak, TWO_STAGE[1]], 0.0, [3.0])
+        staged_sounding_rocket([weak, TWO_STAGE[1]], payload_mass=0.0, coast_times=[3.0])
 
 
 @pytest.mark.parametrize("coasts", [(), [1.0, 2.0], 3.0, "3", [-1.0], [math.nan], [True]])
 def test_bad_coast_times(coasts):
     with pytest.raises(ValueError, match="coast_times"):
-        staged_sounding_rocket(TWO_STAGE, 0.0, coasts)
+        staged_sounding_rocket(TWO_STAGE, payload_mass=0.0, coast_times=coasts)
 
 
 def test_coast_times_given_for_a_single_stage():
     with pytest.raises(ValueError, match="coast_times must have 0 entries"):
-        staged_sounding_rocket(TWO_STAGE[:1], 0.0, [1.0])
+        staged_sounding_rocket(TWO_STAGE[:1], payload_mass=0.0, coast_times=[1.0])
 
 
 @pytest.mark.parametrize("stages", [[], TWO_STAGE[0], [TWO_STAGE[0], (1, 2, 3, 4)], None])
 def test_bad_stages(stages):
     with pytest.raises(ValueError, match="stages"):
-        staged_sounding_rocket(stages, 0.0)
+        staged_sounding_rocket(stages, payload_mass=0.0)
 
 
 @pytest.mark.parametrize("bad", [-1.0, math.nan, math.inf, True, "0"])
 def test_bad_payload_mass(bad):
     with pytest.raises(ValueError, match="payload_mass"):
-        staged_sounding_rocket(TWO_STAGE, bad, [3.0])
+        staged_sounding_rocket(TWO_STAGE, payload_mass=bad, coast_times=[3.0])
 
 
 @pytest.mark.parametrize("bad", BAD_POSITIVE)

@@ -21,6 +21,13 @@ from rocketlib import (
     optimal_staging,
     restricted_staging,
 )
+from rocketlib.examples import (
+    PROBLEM_13_2,
+    PROBLEM_13_3,
+    PROBLEM_13_4,
+    PROBLEM_13_5,
+    PROBLEM_13_6,
+)
 from rocketlib.lagrange import ConstrainedExtremum, extrema_on_circle
 from rocketlib.orbits import (
     MU_EARTH,
@@ -69,7 +76,8 @@ def test_launch_delta_v_budget():
     expected = math.sqrt(398_600e9 / 6678e3) - 7.292115e-5 * 6378e3 * math.cos(
         math.radians(28.5)
     ) + 2e3
-    assert launch_delta_v(300e3, 28.5, 2e3) == pytest.approx(expected, rel=1e-12)
+    dv = launch_delta_v(300e3, latitude_deg=28.5, losses=2e3)
+    assert dv == pytest.approx(expected, rel=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -79,8 +87,8 @@ def test_launch_delta_v_budget():
         (lambda: circular_orbit_speed(math.nan), "altitude"),
         (lambda: surface_rotation_speed(91.0), "latitude_deg"),
         (lambda: surface_rotation_speed("28.5"), "latitude_deg"),
-        (lambda: launch_delta_v(300e3, 28.5, -1.0), "losses"),
-        (lambda: launch_delta_v(-300e3, 28.5, 0.0), "altitude"),
+        (lambda: launch_delta_v(300e3, latitude_deg=28.5, losses=-1.0), "losses"),
+        (lambda: launch_delta_v(-300e3, latitude_deg=28.5, losses=0.0), "altitude"),
     ],
 )
 def test_orbit_functions_reject_bad_input(call, name):
@@ -96,7 +104,7 @@ def test_orbit_functions_reject_bad_input(call, name):
 def test_one_stage_is_the_rocket_equation():
     stage = Stage(propellant_mass=8000.0, empty_mass=1500.0, isp=320.0)
     assert staged_delta_v([stage], 500.0) == pytest.approx(
-        delta_v(320.0, 10_000.0, 2000.0), rel=1e-14
+        delta_v(320.0, m0=10_000.0, mf=2000.0), rel=1e-14
     )
 
 
@@ -183,7 +191,7 @@ def test_payload_ratio_rejects(n, eps, pattern):
 # Problem 13.2: payload to a 300 km orbit from Kennedy Space Center
 # ---------------------------------------------------------------------------------------------
 
-P13_2_STAGES = [Stage(900e3, 150e3, 290), Stage(600e3, 30e3, 450)]
+P13_2_STAGES = PROBLEM_13_2.stages
 
 
 def _p13_2_payload_by_hand(dv):
@@ -207,7 +215,7 @@ def test_problem_13_2_payload():
     # than any rotation boost at latitude 28.5 deg can give (the equatorial 0.4651 km/s gives
     # 112,878 kg). Parallel burning of both stages from liftoff gives less, not more (field-free,
     # the core then carries the booster casings while it burns). See the next test.
-    dv = launch_delta_v(300e3, 28.5, 2e3)
+    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
     assert dv / 1e3 == pytest.approx(9.3171, abs=5e-5)
     payload = payload_for_delta_v(dv, P13_2_STAGES)
     assert payload == pytest.approx(_p13_2_payload_by_hand(dv), rel=1e-9)
@@ -235,20 +243,23 @@ def test_problem_13_3_empty_mass():
     # Printed answer: 2733 kg, 9.2 % more. It is reproduced to all four printed digits with
     # Isp = 430 s instead of 450 s (next assertion): the answer belongs to a 430 s engine.
     n = math.exp(4.22e3 / (450 * G0))
-    r = round_trip_vehicle(4.22e3, 4.22e3, 450, 3500, 4)
+    tug = PROBLEM_13_3.round_trip_inputs()
+    r = round_trip_vehicle(**tug)
     assert r.empty_mass == pytest.approx(3500 / (4 - n), rel=1e-12)
     assert r.empty_mass == pytest.approx(2502, abs=0.5)
-    assert round_trip_vehicle(4.22e3, 4.22e3, 430, 3500, 4).empty_mass == pytest.approx(
-        2733, abs=0.5
+    printed = PROBLEM_13_3.printed["empty mass [kg]"]
+    assert round_trip_vehicle(**{**tug, "isp": 430}).empty_mass == pytest.approx(
+        printed.value, abs=0.5 * printed.resolution
     )
 
 
 def test_round_trip_legs_satisfy_the_rocket_equation():
-    r = round_trip_vehicle(3.0e3, 2.0e3, 320, 1000, 3.5)
+    r = round_trip_vehicle(3.0e3, delta_v_back=2.0e3, isp=320, payload_mass=1000,
+                           propellant_ratio=3.5)
     assert isinstance(r, RoundTripResult)
     m_pl = 1000
-    out = delta_v(320, r.initial_mass, r.empty_mass + r.return_propellant + m_pl)
-    back = delta_v(320, r.empty_mass + r.return_propellant, r.empty_mass)
+    out = delta_v(320, m0=r.initial_mass, mf=r.empty_mass + r.return_propellant + m_pl)
+    back = delta_v(320, m0=r.empty_mass + r.return_propellant, mf=r.empty_mass)
     assert out == pytest.approx(3.0e3, rel=1e-12)
     assert back == pytest.approx(2.0e3, rel=1e-12)
     assert r.outbound_propellant == pytest.approx(3.5 * r.return_propellant, rel=1e-12)
@@ -260,9 +271,11 @@ def test_round_trip_legs_satisfy_the_rocket_equation():
 def test_round_trip_too_little_outbound_propellant_is_infeasible():
     # equal legs: feasible only for k > n (from m_E = m_PL / (k - n) (n - 1)/(n - 1))
     n = math.exp(4.22e3 / (450 * G0))
+    tug = PROBLEM_13_3.round_trip_inputs()
     with pytest.raises(InfeasibleDesignError, match=r"propellant_ratio must be > 2\.60"):
-        round_trip_vehicle(4.22e3, 4.22e3, 450, 3500, n)
-    assert round_trip_vehicle(4.22e3, 4.22e3, 450, 3500, 1.001 * n).empty_mass > 0
+        round_trip_vehicle(**{**tug, "propellant_ratio": n})
+    barely = round_trip_vehicle(**{**tug, "propellant_ratio": 1.001 * n})
+    assert barely.empty_mass > 0
 
 
 @pytest.mark.parametrize(
@@ -284,7 +297,8 @@ def test_round_trip_rejects(name, value):
 
 def test_problem_13_4_mass_ratio_and_delta_v():
     # Printed: n = 2.04, delta-v = 6.50 km/s. pi_PL = 10/150, eps = 20/140 (Eq. 13.34).
-    r = restricted_staging(3, 310, 20 / 140, 10 / 150, 10_000)
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
+    assert (r.structural_ratio, r.payload_fraction) == pytest.approx((20 / 140, 10 / 150))
     assert r.mass_ratio == pytest.approx(2.04, abs=5e-3)
     assert r.burnout_velocity / 1e3 == pytest.approx(6.50, abs=5e-3)
     # initial masses m0)_i = m_PL / pi^((3 - i + 1)/3), Eq. (13.54)
@@ -302,7 +316,7 @@ def test_problem_13_5_extrema():
     # and (1, -1). All four are right: on the circle x + y = 1 + sqrt(2) sin(t + 45 deg), so
     # z = (x + y)^2 is 3 + 2 sqrt 2 at its top, 3 - 2 sqrt 2 where x + y = 1 - sqrt 2 (a local
     # maximum: |x + y| is largest there), and 0 where the line x + y = 0 cuts the circle.
-    found = extrema_on_circle(lambda x, y: (x + y) ** 2, center=(1, 0), radius=1)
+    found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
     assert all(isinstance(e, ConstrainedExtremum) for e in found)
     assert [e.kind for e in found] == ["minimum", "minimum", "maximum", "maximum"]
     zero_a, zero_b, local, top = found
@@ -368,16 +382,15 @@ def test_problem_13_6_against_a_brute_force_minimum():
     low = (v - c2 * math.log(1 / e2)) / c1 + 1e-9
     best = minimize_scalar(total, bounds=(low, math.log(1 / e1) - 1e-9), method="bounded",
                            options={"xatol": 1e-12})
-    assert optimal_staging(v, [300, 235], [e1, e2], m_pl).total_mass == pytest.approx(
-        best.fun, rel=1e-9
-    )
+    r = optimal_staging(**PROBLEM_13_6.optimal_staging_inputs())
+    assert r.total_mass == pytest.approx(best.fun, rel=1e-9)
     assert best.fun / 1125 - 1 == pytest.approx(0.009, abs=0.001)
 
 
 def test_problem_13_6_printed_answer_from_a_rounded_multiplier():
     # Masses from Eqs. (13.87)-(13.88) with an eta 0.35 % below the root of Eq. (13.86)
     # (1.7205 instead of 1.7264 s/km, i.e. eta rounded to 1.72) give the printed 1125 kg.
-    eta = optimal_staging(6.2e3, [300, 235], [0.2, 0.3], 10).eta
+    eta = optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).eta
     c = np.array([300, 235]) * G0
     eps = np.array([0.2, 0.3])
 

@@ -26,6 +26,7 @@ from rocketlib import (
     restricted_staging,
     step_masses,
 )
+from rocketlib.examples import EXAMPLE_13_4, EXAMPLE_13_7, PROBLEM_13_4
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -64,7 +65,7 @@ def masses_from_mass_ratios(mass_ratios, structural_ratios, payload_mass):
 # Section 13.5: restricted staging
 # ---------------------------------------------------------------------------------------
 
-EX_13_4 = dict(isp=350, structural_ratio=0.15, payload_fraction=0.05, payload_mass=10_000)
+EX_13_4 = {k: v for k, v in EXAMPLE_13_4.restricted_staging_inputs().items() if k != "n_stages"}
 
 
 def test_mass_ratio_eq_13_38():
@@ -162,7 +163,7 @@ def test_restricted_initial_masses_eq_13_47_13_54():
 def test_burnout_velocity_limit_section_13_5():
     # Text after Eq. (13.61): Isp = 350 s, pi = 0.05, eps = 0.15 give v_bo)_inf = 8.743 km/s,
     # "which is only 10% greater than v_bo of a three-stage vehicle"
-    v_inf = burnout_velocity_limit(350, 0.15, 0.05)
+    v_inf = burnout_velocity_limit(350, structural_ratio=0.15, payload_fraction=0.05)
     assert v_inf == printed("8.743", scale=KM)
     three = restricted_staging(3, **EX_13_4)
     assert v_inf / three.burnout_velocity - 1 == printed("0.10")
@@ -177,7 +178,9 @@ def test_problem_13_4_restricted_three_stage():
     # 20,000 kg, payload 10,000 kg. Answer (a): n = 2.04, Delta v = 6.50 km/s.
     eps = 20_000 / (150_000 - 10_000)  # Eq. (13.34) over the whole vehicle
     pi_pl = 10_000 / 150_000  # Eq. (13.40)
-    r = restricted_staging(3, 310, eps, pi_pl, 10_000)
+    assert (PROBLEM_13_4.structural_ratio, PROBLEM_13_4.payload_fraction) == pytest.approx(
+        (eps, pi_pl), rel=1e-15)
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
     assert r.mass_ratio == printed("2.04")
     assert r.burnout_velocity == printed("6.50", scale=KM)
     # the problem's data come back out
@@ -204,12 +207,7 @@ def test_restricted_result_is_frozen_and_summarises():
 # Section 13.6: optimal staging
 # ---------------------------------------------------------------------------------------
 
-EX_13_7 = dict(
-    burnout_velocity=10e3,
-    isp=[400, 350, 300],
-    structural_ratio=[0.10, 0.15, 0.20],
-    payload_mass=5000,
-)
+EX_13_7 = EXAMPLE_13_7.optimal_staging_inputs()
 
 
 def test_example_13_7_eta_and_mass_ratios():
@@ -302,7 +300,7 @@ def test_example_13_7_against_direct_minimisation_over_step_masses():
 def test_problem_13_6_two_stage_optimum():
     # Problem 13.6: 10 kg payload to 6.2 km/s; stage 1 Isp 300 s, eps 0.2; stage 2 Isp 235 s,
     # eps 0.3. Printed answer: 1125 kg.
-    r = optimal_staging(6.2e3, [300, 235], [0.2, 0.3], 10)
+    r = optimal_staging(6.2e3, isp=[300, 235], structural_ratio=[0.2, 0.3], payload_mass=10)
     # We get 1134.9 kg, 0.9 % above the printed 1125 kg. The printed answer is consistent
     # with eta rounded to 1.72 s/km before use (the root is 1.7264 s/km; 1.72 s/km gives
     # 1124 kg, and m0 changes about 2.5 times as fast as eta near the root). A different g0
@@ -334,7 +332,7 @@ def test_problem_13_6_against_brute_force_minimisation():
         total_mass, bounds=(low, high), method="bounded", options={"xatol": 1e-12}
     )
     assert best.success
-    r = optimal_staging(v, [300, 235], [e1, e2], m_pl)
+    r = optimal_staging(v, isp=[300, 235], structural_ratio=[e1, e2], payload_mass=m_pl)
     assert r.total_mass == pytest.approx(best.fun, rel=1e-9)
     assert math.log(r.mass_ratios[0]) == pytest.approx(best.x, rel=1e-5)
 
@@ -343,7 +341,8 @@ def test_optimal_identical_stages_equals_restricted_example_13_5():
     # With similar stages the optimum is the symmetric (restricted) vehicle: three stages of
     # Example 13.5 that reach its burnout speed weigh m0 = m_PL/pi = 200,000 kg (Example 13.4).
     restricted = restricted_staging(3, **EX_13_4)
-    r = optimal_staging(restricted.burnout_velocity, [350] * 3, [0.15] * 3, 10_000)
+    r = optimal_staging(restricted.burnout_velocity, isp=[350] * 3, structural_ratio=[0.15] * 3,
+                        payload_mass=10_000)
     assert r.total_mass == printed("200,000", sig=6)
     assert r.total_mass == pytest.approx(restricted.total_mass, rel=1e-11)
     assert r.mass_ratios == pytest.approx([restricted.mass_ratio] * 3, rel=1e-11)
@@ -355,7 +354,7 @@ def test_optimal_identical_stages_equals_restricted_example_13_5():
 
 def test_optimal_single_stage_is_the_rocket_equation():
     # N = 1: no choice; n = exp(v / c) (Eq. 13.39) and m0 from Eq. (13.88)
-    r = optimal_staging(5e3, [350], [0.15], 1000)
+    r = optimal_staging(5e3, isp=[350], structural_ratio=[0.15], payload_mass=1000)
     n = math.exp(5e3 / (350 * G0))
     assert r.mass_ratios == pytest.approx([n], rel=1e-12)
     assert r.total_mass == pytest.approx(1000 + (n - 1) / (1 - 0.15 * n) * 1000, rel=1e-12)
@@ -376,7 +375,8 @@ def test_optimal_result_is_frozen_and_summarises():
 def test_optimal_near_the_speed_limit_is_finite():
     c = np.array([300.0, 300.0]) * G0
     v_max = float(np.sum(c * np.log(1 / np.array([0.2, 0.2]))))
-    r = optimal_staging(v_max * (1 - 1e-9), [300, 300], [0.2, 0.2], 1.0)
+    r = optimal_staging(v_max * (1 - 1e-9), isp=[300, 300], structural_ratio=[0.2, 0.2],
+                        payload_mass=1.0)
     assert np.isfinite(r.total_mass)
     assert r.mass_ratios == pytest.approx([5.0, 5.0], rel=1e-8)  # n_i -> 1/eps_i
 
@@ -385,7 +385,8 @@ def test_optimal_too_close_to_the_limit_for_floats_is_reported():
     c = np.full(30, 300 * G0)
     v_max = float(np.sum(c * np.log(5.0)))
     with pytest.raises(InfeasibleDesignError, match="floating-point"):
-        optimal_staging(np.nextafter(v_max, 0), [300] * 30, [0.2] * 30, 1.0)
+        optimal_staging(np.nextafter(v_max, 0), isp=[300] * 30, structural_ratio=[0.2] * 30,
+                        payload_mass=1.0)
 
 
 # ---------------------------------------------------------------------------------------
@@ -427,7 +428,7 @@ def test_restricted_staging_rejects(name, value):
 
 def test_restricted_staging_message_names_value_and_range():
     with pytest.raises(ValueError, match=r"structural_ratio must be in \(0, 1\), got 1\.2"):
-        restricted_staging(3, 350, 1.2, 0.05, 10_000)
+        restricted_staging(**{**EX_13_4, "n_stages": 3, "structural_ratio": 1.2})
 
 
 @pytest.mark.parametrize(
@@ -501,7 +502,7 @@ def test_optimal_staging_rejects_speed_too_low_for_all_stages():
     # A good first stage alone already gives 100 m/s at a small mass; the optimum of Eq. (13.87)
     # would give the poor second stage n <= 1 (no propellant), so N = 2 has no optimum.
     with pytest.raises(InfeasibleDesignError, match="burnout_velocity must be > .* stage 2"):
-        optimal_staging(100.0, [450, 200], [0.1, 0.3], 1.0)
+        optimal_staging(100.0, isp=[450, 200], structural_ratio=[0.1, 0.3], payload_mass=1.0)
 
 
 # ---------------------------------------------------------------------------------------
@@ -520,7 +521,8 @@ PROPERTY = settings(max_examples=60, deadline=None)
 def test_restricted_totals_do_not_depend_on_n(n, isp, eps, pi_pl, m_pl):
     # Examples 13.4-13.5: total empty and propellant masses equal the single-stage ones,
     # eps (m0 - m_PL) and (1 - eps)(m0 - m_PL)
-    r = restricted_staging(n, isp, eps, pi_pl, m_pl)
+    r = restricted_staging(n, isp=isp, structural_ratio=eps, payload_fraction=pi_pl,
+                           payload_mass=m_pl)
     m0 = m_pl / pi_pl
     assert r.total_mass == pytest.approx(m0, rel=1e-14)
     assert r.empty_masses.sum() == pytest.approx(eps * (m0 - m_pl), rel=1e-11)
@@ -533,9 +535,10 @@ def test_restricted_totals_do_not_depend_on_n(n, isp, eps, pi_pl, m_pl):
 @given(st.integers(1, 30), isps, structural_ratios, payload_fractions)
 def test_restricted_speed_grows_with_n_below_the_limit(n, isp, eps, pi_pl):
     # Eq. (13.59) increases with N and stays below Eq. (13.61) (Fig. 13.8)
-    v_n = restricted_staging(n, isp, eps, pi_pl, 1.0).burnout_velocity
-    v_next = restricted_staging(n + 1, isp, eps, pi_pl, 1.0).burnout_velocity
-    v_inf = burnout_velocity_limit(isp, eps, pi_pl)
+    stages = dict(isp=isp, structural_ratio=eps, payload_fraction=pi_pl, payload_mass=1.0)
+    v_n = restricted_staging(n, **stages).burnout_velocity
+    v_next = restricted_staging(n + 1, **stages).burnout_velocity
+    v_inf = burnout_velocity_limit(isp, structural_ratio=eps, payload_fraction=pi_pl)
     assert v_n < v_next < v_inf
 
 
@@ -554,9 +557,10 @@ def _speed_range(isp, eps):
 def test_optimal_identical_stages_are_the_restricted_vehicle(n, isp, eps, f, m_pl):
     v_min, v_max = _speed_range([isp] * n, [eps] * n)
     assert v_min == pytest.approx(0.0, abs=1e-9 * v_max)
-    r = optimal_staging(f * v_max, [isp] * n, [eps] * n, m_pl)
+    r = optimal_staging(f * v_max, isp=[isp] * n, structural_ratio=[eps] * n, payload_mass=m_pl)
     assert r.mass_ratios == pytest.approx(np.full(n, r.mass_ratios.mean()), rel=1e-12)
-    restricted = restricted_staging(n, isp, eps, r.payload_fraction, m_pl)
+    restricted = restricted_staging(n, isp=isp, structural_ratio=eps,
+                                    payload_fraction=r.payload_fraction, payload_mass=m_pl)
     assert restricted.burnout_velocity == pytest.approx(f * v_max, rel=1e-9)
     assert restricted.mass_ratio == pytest.approx(r.mass_ratios[0], rel=1e-9)
 
@@ -577,7 +581,7 @@ def test_optimal_is_never_heavier_than_a_perturbed_staging(stages, f, size):
     isp, eps, direction = (np.array(x) for x in stages)
     v_min, v_max = _speed_range(isp, eps)
     v = v_min + f * (v_max - v_min)
-    r = optimal_staging(v, isp, eps, 100.0)
+    r = optimal_staging(v, isp=isp, structural_ratio=eps, payload_mass=100.0)
     assert np.all(r.mass_ratios > 1) and np.all(r.mass_ratios < 1 / eps)
     assert np.all(r.second_order > 0)
     # the burnout speed is met (Eq. 13.80) and the masses are those of Eq. (13.88)
@@ -603,7 +607,8 @@ def test_step_masses_from_the_printed_mass_ratios_of_example_13_7():
     # Chapter 13, Example 13.7: Eq. (13.88) with the printed n = 4.541, 2.507, 1.361 gives the
     # printed step masses 165,700 / 18,070 / 2477 kg, as far as 4-figure ratios allow: rounding
     # n3 = 1.36062 to 1.361 moves m3 by (dn/n-1) ~ 0.1 %
-    m = step_masses([4.541, 2.507, 1.361], [0.10, 0.15, 0.20], 5000)
+    m = step_masses([4.541, 2.507, 1.361], structural_ratio=EX_13_7["structural_ratio"],
+                    payload_mass=EX_13_7["payload_mass"])
     assert m == pytest.approx([165_700, 18_070, 2477], rel=2e-3)
 
 
@@ -611,10 +616,12 @@ def test_step_masses_two_stages_by_hand_and_as_the_optimum():
     # Eq. (13.75) by hand: m2 = (n2 - 1)/(1 - n2 eps2) m_PL, m1 = (n1 - 1)/(1 - n1 eps1)(m2 + m_PL)
     m2 = (2.0 - 1) / (1 - 2.0 * 0.2) * 100
     m1 = (3.0 - 1) / (1 - 3.0 * 0.1) * (m2 + 100)
-    assert step_masses([3.0, 2.0], [0.1, 0.2], 100).tolist() == pytest.approx([m1, m2], rel=1e-14)
-    r = optimal_staging(10e3, [400, 350, 300], [0.10, 0.15, 0.20], 5000)
-    assert step_masses(r.mass_ratios, [0.10, 0.15, 0.20], 5000) == pytest.approx(r.step_masses,
-                                                                                rel=1e-12)
+    ours = step_masses([3.0, 2.0], structural_ratio=[0.1, 0.2], payload_mass=100)
+    assert ours.tolist() == pytest.approx([m1, m2], rel=1e-14)
+    r = optimal_staging(**EX_13_7)
+    again = step_masses(r.mass_ratios, structural_ratio=EX_13_7["structural_ratio"],
+                        payload_mass=EX_13_7["payload_mass"])
+    assert again == pytest.approx(r.step_masses, rel=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -629,4 +636,4 @@ def test_step_masses_two_stages_by_hand_and_as_the_optimum():
 )
 def test_step_masses_bad_input(ratios, eps, message):
     with pytest.raises(ValueError, match=message):
-        step_masses(ratios, eps, 100)
+        step_masses(ratios, structural_ratio=eps, payload_mass=100)

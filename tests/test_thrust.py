@@ -15,6 +15,7 @@ from rocketlib import (
     specific_impulse,
     thrust,
 )
+from rocketlib.examples import EXAMPLE_13_2
 
 # A nozzle worked by hand (independent arithmetic, not our output):
 #   mdot = 100 kg/s, c_a = 3000 m/s, p_e = 50 kPa, A_e = 0.5 m^2
@@ -58,24 +59,27 @@ def test_array_shape_is_kept_and_scalars_stay_float():
 
 def test_no_pressure_thrust_by_default():
     # Eq. (13.16) with p_e = p_a or A_e = 0: T = mdot c_a.
-    assert thrust(244.10, 3825.9) == pytest.approx(244.10 * 3825.9, rel=1e-15)
-    assert effective_exhaust_velocity(244.10, 3825.9) == 3825.9
+    assert thrust(244.10, c_a=3825.9) == pytest.approx(244.10 * 3825.9, rel=1e-15)
+    assert effective_exhaust_velocity(244.10, c_a=3825.9) == 3825.9
 
 
 def test_example_13_2_exhaust_velocity():
     # Chapter 13, Example 13.2, Eq. (e): c = 390 * 9.81 = 3825.9 m/s (printed to 0.1 m/s)
-    assert exhaust_velocity(390) == pytest.approx(3825.9, abs=0.05)
+    printed = EXAMPLE_13_2.printed["exhaust velocity [m/s]"]
+    assert exhaust_velocity(EXAMPLE_13_2.isp) == pytest.approx(3825.9, abs=0.05)
+    assert printed.value == 3825.9 and printed.resolution == pytest.approx(0.1)
 
 
 def test_example_13_2_mass_flow_rate():
     # Chapter 13, Example 13.2, Eq. (c): 933,910 / (390 * 9.81) = 244.10 kg/s (printed to 0.01)
-    assert mass_flow_rate(933.91e3, 390) == pytest.approx(244.10, abs=0.005)
+    ours = mass_flow_rate(EXAMPLE_13_2.thrust, EXAMPLE_13_2.isp)
+    assert ours == pytest.approx(244.10, abs=0.005)
 
 
 def test_example_13_2_specific_impulse_from_printed_thrust_and_flow():
     # Chapter 13, Example 13.2: T = 933.91 kN and mdot = 244.10 kg/s belong to Isp = 390 s;
     # 244.10 is rounded to 5 significant figures, so Isp is good to ~ 390 * 2e-5.
-    assert specific_impulse(933.91e3, 244.10) == pytest.approx(390, rel=5e-5)
+    assert specific_impulse(EXAMPLE_13_2.thrust, 244.10) == pytest.approx(390, rel=5e-5)
 
 
 @settings(max_examples=50, deadline=None)
@@ -88,8 +92,8 @@ def test_example_13_2_specific_impulse_from_printed_thrust_and_flow():
 )
 def test_thrust_is_mdot_times_effective_exhaust_velocity(mdot, c_a, p_e, p_a, A_e):
     # Eq. (13.19) T = mdot c with c from Eq. (13.18).
-    t = thrust(mdot, c_a, p_e, p_a, A_e)
-    c = effective_exhaust_velocity(mdot, c_a, p_e, p_a, A_e)
+    t = thrust(mdot, c_a=c_a, p_e=p_e, p_a=p_a, A_e=A_e)
+    c = effective_exhaust_velocity(mdot, c_a=c_a, p_e=p_e, p_a=p_a, A_e=A_e)
     scale = mdot * c_a + (p_e + p_a) * A_e  # size of the terms, for round-off
     assert math.isclose(t, mdot * c, rel_tol=0, abs_tol=1e-12 * scale)
 
@@ -137,7 +141,7 @@ def test_thrust_rejects_bad_pressure_arrays(bad):
 
 def test_error_message_names_value_and_allowed_range():
     with pytest.raises(ValueError, match=r"mdot must be > 0, got -2\.0"):
-        thrust(-2.0, 3000.0)
+        thrust(-2.0, c_a=3000.0)
 
 
 @pytest.mark.parametrize("bad", BAD_SCALARS)
