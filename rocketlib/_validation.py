@@ -3,6 +3,18 @@
 Every public function of rocketlib rejects impossible input with a ValueError
 whose message names the parameter, its value and what is allowed, e.g.
 ``structural_ratio must be in (0, 1), got 1.2``.
+
+One rule for input types, everywhere:
+
+* a number is a Python or numpy real (``int``, ``float``, ``np.float64``, ...) or a
+  0-d numpy array holding one; booleans are not numbers;
+* text is never a number, alone or inside a list (``"390"`` is rejected, with a
+  message that says so, never converted);
+* the functions with a natural element-wise form (the rocket equation
+  :func:`~rocketlib.delta_v`, :func:`~rocketlib.propellant_fraction`, the thrust
+  functions, :func:`~rocketlib.mass_ratio`) take arrays as well, checked entry by
+  entry (:func:`real_values`); every other scalar input takes one value at a time
+  and says so when given a sequence.
 """
 
 from __future__ import annotations
@@ -21,14 +33,128 @@ def _fmt(value) -> str:
     return repr(value) if isinstance(value, str) else f"{value!s}"
 
 
+def _unwrap(value):
+    """A 0-d numpy array as the scalar it holds; anything else unchanged."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        return value[()]
+    return value
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
+
+
 def require_real(name: str, value) -> float:
-    """Return ``value`` as a float; reject non-numbers, booleans, NaN and infinity."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+    """Return ``value`` as a float; reject non-numbers, booleans, NaN and infinity.
+
+    A numpy scalar or 0-d array is a number; a string, a sequence or an array of
+    several values is not (the message says to give one value at a time).
+    """
+    value = _unwrap(value)
+    if isinstance(value, str | bytes):
+        raise ValueError(f"{name} must be a real number, got the text {value!r} "
+                         f"(give the number itself, not a string)")
+    if isinstance(value, np.ndarray | list | tuple):
+        raise ValueError(f"{name} must be a real number (one value at a time), got {_fmt(value)}")
+    if not _is_number(value):
         raise ValueError(f"{name} must be a real number, got {_fmt(value)}")
     value = float(value)
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value}")
     return value
+
+
+def _leaves(values):
+    """The entries of nested lists and tuples (an array counts as one entry)."""
+    for v in values:
+        if isinstance(v, list | tuple):
+            yield from _leaves(v)
+        else:
+            yield v
+
+
+def _numeric_array(name: str, values) -> np.ndarray:
+    """``values`` (a list, tuple or array) as a float array; no text, booleans or ragged lists."""
+    if isinstance(values, list | tuple):
+        leaves = list(_leaves(values))
+        if any(isinstance(v, str | bytes) for v in leaves):
+            raise ValueError(f"{name} must be numbers, got text in {_fmt(values)} "
+                             f"(give the numbers themselves, not strings)")
+        if any(isinstance(v, bool | np.bool_) for v in leaves):
+            raise ValueError(f"{name} must be numbers, got a boolean in {_fmt(values)}")
+    try:
+        array = np.asarray(values)
+    except (TypeError, ValueError):  # ragged nesting
+        raise ValueError(f"{name} must be numbers, got {_fmt(values)}") from None
+    if array.dtype.kind in "USO" and any(isinstance(v, str | bytes) for v in array.flat):
+        raise ValueError(f"{name} must be numbers, got text in {_fmt(values)} "
+                         f"(give the numbers themselves, not strings)")
+    if array.dtype.kind == "O":
+        if not all(_is_number(_unwrap(v)) for v in array.flat):
+            raise ValueError(f"{name} must be numbers, got {_fmt(values)}")
+        array = array.astype(float)
+    elif array.dtype.kind not in "iuf":  # booleans, complex numbers, dates ...
+        raise ValueError(f"{name} must be numbers, got {_fmt(values)}")
+    return array.astype(float)
+
+
+def real_values(name: str, value):
+    """A number as a float, or a list/tuple/array of numbers as a float ndarray; all finite.
+
+    For the element-wise functions. Text, booleans and empty or ragged sequences
+    are rejected, also inside a list.
+    """
+    value = _unwrap(value)
+    if not isinstance(value, np.ndarray | list | tuple):
+        return require_real(name, value)
+    array = _numeric_array(name, value)
+    if array.size == 0:
+        raise ValueError(f"{name} must be a number or a non-empty array of numbers, got "
+                         f"{_fmt(value)}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must contain only finite numbers, got {_fmt(value)}")
+    return array
+
+
+def _check_values(name, value, ok, allowed):
+    """Apply ``ok`` to a float or (element-wise) to an array; ``allowed`` says what is allowed."""
+    if isinstance(value, np.ndarray):
+        if not np.all(ok(value)):
+            raise ValueError(f"{name} must be {allowed} everywhere, got {_fmt(value)}")
+    elif not ok(value):
+        raise ValueError(f"{name} must be {allowed}, got {value}")
+    return value
+
+
+def positive_values(name: str, value):
+    """:func:`real_values`, every entry > 0."""
+    return _check_values(name, real_values(name, value), lambda v: v > 0, "> 0")
+
+
+def nonnegative_values(name: str, value):
+    """:func:`real_values`, every entry >= 0."""
+    return _check_values(name, real_values(name, value), lambda v: v >= 0, ">= 0")
+
+
+def open_unit_values(name: str, value):
+    """:func:`real_values`, every entry in (0, 1)."""
+    return _check_values(name, real_values(name, value), lambda v: (v > 0) & (v < 1), "in (0, 1)")
+
+
+def broadcast(**values):
+    """Check that the named inputs broadcast together; return them unchanged."""
+    try:
+        np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
+        raise ValueError(f"{' and '.join(values)} must have shapes that broadcast together, "
+                         f"got {shapes}") from None
+    return values.values()
+
+
+def scalar_or_array(value):
+    """A 0-d result as a float, anything else as the ndarray it is."""
+    return float(value) if np.ndim(value) == 0 else value
 
 
 def require_positive(name: str, value) -> float:
@@ -80,12 +206,10 @@ def require_int_at_least(name: str, value, low: int) -> int:
 
 def as_float_array(name: str, values, *, length: int | None = None) -> np.ndarray:
     """Return a 1-D float array of finite values; a scalar is not accepted."""
-    if np.isscalar(values) or isinstance(values, str):
+    values = _unwrap(values)
+    if not isinstance(values, np.ndarray | list | tuple):
         raise ValueError(f"{name} must be a sequence of numbers, got {_fmt(values)}")
-    try:
-        array = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a sequence of numbers, got {_fmt(values)}") from None
+    array = _numeric_array(name, values)
     if array.ndim != 1 or array.size == 0:
         raise ValueError(f"{name} must be a non-empty 1-D sequence, got {_fmt(values)}")
     if not np.all(np.isfinite(array)):
@@ -109,21 +233,9 @@ def require_nonnegative_values(name: str, value):
     """Return a scalar as a float, an array-like as a float ndarray; every entry finite and >= 0.
 
     For inputs that may be one value or an array of them (e.g. an ambient pressure profile).
+    The same as :func:`nonnegative_values`.
     """
-    if not isinstance(value, np.ndarray | list | tuple):
-        return require_nonnegative(name, value)
-    try:
-        array = np.asarray(value)
-    except (TypeError, ValueError):
-        array = np.asarray(None)
-    if array.dtype.kind not in "iuf" or array.size == 0:
-        raise ValueError(f"{name} must be a number or an array of numbers, got {_fmt(value)}")
-    array = array.astype(float)
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must contain only finite numbers, got {_fmt(value)}")
-    if np.any(array < 0):
-        raise ValueError(f"{name} must be >= 0 everywhere, got {_fmt(value)}")
-    return array
+    return nonnegative_values(name, value)
 
 
 def frozen_array(values) -> np.ndarray:

@@ -22,7 +22,7 @@ from __future__ import annotations
 import ambiance
 import numpy as np
 
-from rocketlib._validation import require_positive
+from rocketlib._validation import real_values, require_positive
 from rocketlib.constants import RHO0, SCALE_HEIGHT
 
 ISA_MIN_ALTITUDE = -5004.0
@@ -33,10 +33,9 @@ ISA_MAX_ALTITUDE = 81020.0
 
 
 def _finite_array(name, values):
-    array = np.asarray(values, dtype=float)
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {values}")
-    return array
+    """A number or array of numbers as a float ndarray (0-d for a number); no text, all finite."""
+    value = real_values(name, values)  # rejects text, also inside a list, and non-finite values
+    return np.asarray(value, dtype=float)
 
 
 def density(altitude, *, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):

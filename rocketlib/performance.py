@@ -34,11 +34,15 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import (
     InfeasibleDesignError,
+    broadcast,
     frozen_array,
+    nonnegative_values,
+    positive_values,
     require_greater,
     require_less,
     require_nonnegative,
     require_positive,
+    scalar_or_array,
 )
 from rocketlib.constants import G0
 from rocketlib.thrust import exhaust_velocity
@@ -51,23 +55,37 @@ def delta_v(isp, *, m0, mf):
 
     Parameters
     ----------
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
-    m0 : float
+    m0 : float or array_like
         Mass at the start of the burn, > 0 [kg].
-    mf : float
+    mf : float or array_like
         Mass at the end of the burn, 0 < mf < m0 [kg].
 
     Returns
     -------
-    float
-        The velocity increment [m/s].
+    float or numpy.ndarray
+        The velocity increment [m/s]; an array (the inputs broadcast together)
+        if any input is one.
+
+    Examples
+    --------
+    Example 13.4(a): a single stage of Isp 350 s burning from 200 t down to 38.5 t:
+
+    >>> round(delta_v(350, m0=200_000, mf=38_500))
+    5657
+    >>> delta_v(390, m0=68_000, mf=[34_000, 9_714.3]).round(1)
+    array([2651.9, 7444.9])
     """
-    isp = require_positive("isp", isp)
-    m0 = require_positive("m0", m0)
-    mf = require_positive("mf", mf)
-    require_less("mf", mf, m0, f"m0 = {m0}")
-    return exhaust_velocity(isp) * math.log(m0 / mf)
+    isp = positive_values("isp", isp)
+    m0 = positive_values("m0", m0)
+    mf = positive_values("mf", mf)
+    broadcast(isp=isp, m0=m0, mf=mf)
+    if np.ndim(m0) == 0 and np.ndim(mf) == 0:
+        require_less("mf", mf, m0, f"m0 = {m0}")
+    elif not np.all(np.less(mf, m0)):
+        raise ValueError(f"mf must be < m0 everywhere, got mf = {mf!r} and m0 = {m0!r}")
+    return scalar_or_array(isp * G0 * np.log(np.divide(m0, mf)))
 
 
 def propellant_fraction(delta_v, isp):
@@ -78,19 +96,28 @@ def propellant_fraction(delta_v, isp):
 
     Parameters
     ----------
-    delta_v : float
+    delta_v : float or array_like
         Velocity increment, >= 0 [m/s].
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
 
     Returns
     -------
-    float
-        Propellant mass over the initial mass, in [0, 1) [-].
+    float or numpy.ndarray
+        Propellant mass over the initial mass, in [0, 1) [-]; an array if
+        either input is one.
+
+    Examples
+    --------
+    Example 13.4(a) burns 161.5 t of its 200 t for 5.657 km/s at Isp 350 s:
+
+    >>> round(propellant_fraction(5657, 350), 4)
+    0.8075
     """
-    delta_v = require_nonnegative("delta_v", delta_v)
-    isp = require_positive("isp", isp)
-    return -math.expm1(-delta_v / exhaust_velocity(isp))
+    delta_v = nonnegative_values("delta_v", delta_v)
+    isp = positive_values("isp", isp)
+    broadcast(delta_v=delta_v, isp=isp)
+    return scalar_or_array(-np.expm1(-np.divide(delta_v, isp * G0)))
 
 
 def burn_time(isp, *, mass_ratio, thrust_to_weight):

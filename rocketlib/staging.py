@@ -52,12 +52,16 @@ from scipy.optimize import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     as_float_array,
+    broadcast,
     frozen_array,
+    nonnegative_values,
+    open_unit_values,
     require_int_at_least,
     require_nonnegative,
     require_open_unit,
     require_positive,
     require_real,
+    scalar_or_array,
 )
 from rocketlib.constants import G0
 from rocketlib.tables import table
@@ -88,19 +92,30 @@ def mass_ratio(payload_ratio, structural_ratio):
 
     Parameters
     ----------
-    payload_ratio : float
+    payload_ratio : float or array_like
         Payload ratio lambda = m_PL / (m_E + m_p), Eq. (13.33); >= 0 [-].
-    structural_ratio : float
+    structural_ratio : float or array_like
         Structural ratio eps = m_E / (m_E + m_p), Eq. (13.34); in (0, 1) [-].
 
     Returns
     -------
-    float
-        The mass ratio n = m0 / m_f > 1 [-].
+    float or numpy.ndarray
+        The mass ratio n = m0 / m_f > 1 [-]; an array (the inputs broadcast
+        together) if either input is one, e.g. a curve of Fig. 13.4.
+
+    Examples
+    --------
+    Section 13.5: eps = 0.1 and lambda = 0.05 give n = 1.05 / 0.15 = 7:
+
+    >>> round(mass_ratio(0.05, 0.1), 12)
+    7.0
+    >>> mass_ratio([0.0, 0.05], 0.1).round(3)
+    array([10.,  7.])
     """
-    lam = require_nonnegative("payload_ratio", payload_ratio)
-    eps = require_open_unit("structural_ratio", structural_ratio)
-    return (1 + lam) / (eps + lam)
+    lam = nonnegative_values("payload_ratio", payload_ratio)
+    eps = open_unit_values("structural_ratio", structural_ratio)
+    broadcast(payload_ratio=lam, structural_ratio=eps)
+    return scalar_or_array((1 + lam) / (eps + lam))
 
 
 def payload_ratio(mass_ratio, structural_ratio):

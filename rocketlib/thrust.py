@@ -18,23 +18,26 @@ level weight rate of propellant consumption, Isp = T / (mdot g0) (13.20), so
 that c = Isp g0 (13.21): the effective exhaust velocity follows directly from
 the specific impulse.
 
-Because ``p_a`` falls with altitude while the nozzle (``p_e``, ``A_e``) stays
-the same, :func:`thrust` and :func:`effective_exhaust_velocity` accept an array
-of ambient pressures, e.g. to plot the thrust of one engine against altitude.
-All quantities are SI: kg/s, m/s, Pa, m^2, N; specific impulse in s.
+Every function here works element-wise: any input may be an array (the
+inputs broadcast together), e.g. an array of ambient pressures ``p_a`` for the
+thrust of one nozzle against altitude, since ``p_a`` falls with altitude while
+the nozzle (``p_e``, ``A_e``) stays the same. A result is a float when every
+input is a single number, else an ndarray. All quantities are SI: kg/s, m/s,
+Pa, m^2, N; specific impulse in s.
 """
 
 from __future__ import annotations
 
-import numpy as np
-
-from rocketlib._validation import require_nonnegative, require_nonnegative_values, require_positive
+from rocketlib._validation import broadcast, nonnegative_values, positive_values, scalar_or_array
 from rocketlib.constants import G0
 
 
-def _scalar_or_array(value):
-    """A 0-d result as a float, anything else as the ndarray it is."""
-    return float(value) if np.ndim(value) == 0 else value
+def _nozzle(mdot, c_a, p_e, p_a, A_e):
+    """The checked inputs of Eqs. (13.16) and (13.18)."""
+    values = dict(mdot=positive_values("mdot", mdot), c_a=positive_values("c_a", c_a),
+                  p_e=nonnegative_values("p_e", p_e), p_a=nonnegative_values("p_a", p_a),
+                  A_e=nonnegative_values("A_e", A_e))
+    return broadcast(**values)
 
 
 def thrust(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
@@ -44,30 +47,33 @@ def thrust(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
 
     Parameters
     ----------
-    mdot : float
+    mdot : float or array_like
         Exhaust mass flow rate across the nozzle exit plane, > 0 [kg/s].
-    c_a : float
+    c_a : float or array_like
         Exhaust speed relative to the rocket (Eq. 13.14), > 0 [m/s].
-    p_e : float, optional
+    p_e : float or array_like, optional
         Static pressure at the nozzle exit, >= 0 [Pa]. Default 0.
     p_a : float or array_like, optional
         Ambient (atmospheric) pressure, >= 0 [Pa]; an array gives the thrust of
         the same nozzle at each pressure. Default 0 (vacuum).
-    A_e : float, optional
+    A_e : float or array_like, optional
         Nozzle exit area, >= 0 [m^2]. Default 0 (no pressure thrust).
 
     Returns
     -------
     float or numpy.ndarray
-        Thrust [N], an array of the shape of ``p_a`` if ``p_a`` is an array.
+        Thrust [N]; an array of the broadcast shape if any input is an array.
         It is negative only where the pressure deficit outweighs the jet thrust.
+
+    Examples
+    --------
+    250 kg/s at 2800 m/s from a 1.2 m^2 exit at 70 kPa, in vacuum and at sea level:
+
+    >>> thrust(250.0, c_a=2800.0, p_e=70e3, p_a=[0.0, 101325.0], A_e=1.2)
+    array([784000., 662410.])
     """
-    mdot = require_positive("mdot", mdot)
-    c_a = require_positive("c_a", c_a)
-    p_e = require_nonnegative("p_e", p_e)
-    p_a = require_nonnegative_values("p_a", p_a)
-    A_e = require_nonnegative("A_e", A_e)
-    return _scalar_or_array(mdot * c_a + (p_e - p_a) * A_e)
+    mdot, c_a, p_e, p_a, A_e = _nozzle(mdot, c_a, p_e, p_a, A_e)
+    return scalar_or_array(mdot * c_a + (p_e - p_a) * A_e)
 
 
 def effective_exhaust_velocity(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
@@ -78,29 +84,30 @@ def effective_exhaust_velocity(mdot, *, c_a, p_e=0.0, p_a=0.0, A_e=0.0):
 
     Parameters
     ----------
-    mdot : float
+    mdot : float or array_like
         Exhaust mass flow rate, > 0 [kg/s].
-    c_a : float
+    c_a : float or array_like
         Exhaust speed relative to the rocket, > 0 [m/s].
-    p_e : float, optional
+    p_e : float or array_like, optional
         Static pressure at the nozzle exit, >= 0 [Pa]. Default 0.
     p_a : float or array_like, optional
-        Ambient pressure, >= 0 [Pa]; may be an array. Default 0 (vacuum).
-    A_e : float, optional
+        Ambient pressure, >= 0 [Pa]. Default 0 (vacuum).
+    A_e : float or array_like, optional
         Nozzle exit area, >= 0 [m^2]. Default 0.
 
     Returns
     -------
     float or numpy.ndarray
-        Effective exhaust velocity [m/s], an array of the shape of ``p_a`` if
-        ``p_a`` is an array.
+        Effective exhaust velocity [m/s]; an array of the broadcast shape if
+        any input is an array.
+
+    Examples
+    --------
+    >>> effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, A_e=1.2)
+    3136.0
     """
-    mdot = require_positive("mdot", mdot)
-    c_a = require_positive("c_a", c_a)
-    p_e = require_nonnegative("p_e", p_e)
-    p_a = require_nonnegative_values("p_a", p_a)
-    A_e = require_nonnegative("A_e", A_e)
-    return _scalar_or_array(c_a + (p_e - p_a) * A_e / mdot)
+    mdot, c_a, p_e, p_a, A_e = _nozzle(mdot, c_a, p_e, p_a, A_e)
+    return scalar_or_array(c_a + (p_e - p_a) * A_e / mdot)
 
 
 def exhaust_velocity(isp):
@@ -110,16 +117,22 @@ def exhaust_velocity(isp):
 
     Parameters
     ----------
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
 
     Returns
     -------
-    float
+    float or numpy.ndarray
         Effective exhaust velocity [m/s].
+
+    Examples
+    --------
+    Example 13.2, Eq. (e):
+
+    >>> round(exhaust_velocity(390), 1)
+    3825.9
     """
-    isp = require_positive("isp", isp)
-    return isp * G0
+    return scalar_or_array(positive_values("isp", isp) * G0)
 
 
 def specific_impulse(thrust, mdot):
@@ -129,19 +142,24 @@ def specific_impulse(thrust, mdot):
 
     Parameters
     ----------
-    thrust : float
+    thrust : float or array_like
         Thrust, > 0 [N].
-    mdot : float
+    mdot : float or array_like
         Propellant mass flow rate, > 0 [kg/s].
 
     Returns
     -------
-    float
+    float or numpy.ndarray
         Specific impulse [s].
+
+    Examples
+    --------
+    >>> round(specific_impulse(1.8e6, 540.0), 1)
+    339.8
     """
-    thrust = require_positive("thrust", thrust)
-    mdot = require_positive("mdot", mdot)
-    return thrust / (mdot * G0)
+    thrust, mdot = broadcast(thrust=positive_values("thrust", thrust),
+                             mdot=positive_values("mdot", mdot))
+    return scalar_or_array(thrust / (mdot * G0))
 
 
 def mass_flow_rate(thrust, isp):
@@ -151,16 +169,23 @@ def mass_flow_rate(thrust, isp):
 
     Parameters
     ----------
-    thrust : float
+    thrust : float or array_like
         Thrust, > 0 [N].
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
 
     Returns
     -------
-    float
+    float or numpy.ndarray
         Propellant mass flow rate [kg/s].
+
+    Examples
+    --------
+    Example 13.2, Eq. (c):
+
+    >>> round(mass_flow_rate(933.91e3, 390), 2)
+    244.1
     """
-    thrust = require_positive("thrust", thrust)
-    isp = require_positive("isp", isp)
-    return thrust / (isp * G0)
+    thrust, isp = broadcast(thrust=positive_values("thrust", thrust),
+                            isp=positive_values("isp", isp))
+    return scalar_or_array(thrust / (isp * G0))

@@ -383,7 +383,7 @@ def test_unknown_unit_lists_the_allowed_ones():
         (("P13.4", {"N": 2.04}), r"unknown part 'N'; the parts of P13\.4 are n, delta_v"),
         (("P13.4", {"n": 2.04}, "km"), "unit must be None when answer is a dict"),
         (("P13.4", {"n": (2.04, "km", 1)}), r"number or a \(number, unit\) pair"),
-        (("E13.2.2", "7.76"), "answer must be a real number, got '7.76'"),
+        (("E13.2.2", "7.76"), "answer must be a real number, got the text '7.76'"),
         (("E13.2.2", math.nan), "answer must be finite"),
         (("E13.2.2", True), "answer must be a real number"),
         (("P13.4", {"n": None}), r"answer\['n'\] must be a real number"),
