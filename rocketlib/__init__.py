@@ -29,9 +29,11 @@ from rocketlib.performance import (
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
+    BurnoutSpeedRange,
     OptimalStagingResult,
     RestrictedStagingResult,
     Stage,
+    burnout_speed_range,
     burnout_velocity_limit,
     mass_ratio,
     optimal_staging,
@@ -66,6 +68,7 @@ __all__ = [
     "R_EARTH",
     "RHO0",
     "SCALE_HEIGHT",
+    "BurnoutSpeedRange",
     "ConstrainedExtremum",
     "GravityTurnResult",
     "InfeasibleDesignError",
@@ -77,6 +80,7 @@ __all__ = [
     "Stage",
     "StagedSoundingResult",
     "burn_time",
+    "burnout_speed_range",
     "burnout_velocity_limit",
     "circular_orbit_speed",
     "delta_v",

@@ -28,7 +28,10 @@ Optimal staging (Section 13.6)
     multiplier eta this gives ``n_i = (c_i eta - 1) / (c_i eps_i eta)``
     (Eq. 13.87), where eta solves Eq. (13.86). The step masses then follow from
     the top of the stack down (Eq. 13.88), and the empty and propellant masses
-    from Eqs. (13.89)-(13.90). Eq. (13.93) confirms a minimum.
+    from Eqs. (13.89)-(13.90). Eq. (13.93) confirms a minimum. At speeds where
+    Eq. (13.87) would give a stage n_i <= 1, the lightest vehicle leaves that
+    stage idle (no propellant, no mass) and the others take the whole speed;
+    :func:`burnout_speed_range` gives the speeds at which each stage comes in.
 
 Stages of given masses
     For a vehicle whose stages are already sized, each :class:`Stage` with its
@@ -71,8 +74,10 @@ _LOG_MAX_FLOAT = math.log(np.finfo(float).max)
 _RTOL = 4 * np.finfo(float).eps  # the tightest relative tolerance brentq accepts
 
 __all__ = [
+    "BurnoutSpeedRange",
     "OptimalStagingResult",
     "RestrictedStagingResult",
+    "burnout_speed_range",
     "burnout_velocity_limit",
     "mass_ratio",
     "Stage",
@@ -348,7 +353,14 @@ class OptimalStagingResult:
     second_order : numpy.ndarray
         The left side of Eq. (13.93), eta c_i (eps_i n_i - 1)**2 + 2 eps_i n_i - 1,
         for each stage [-]; all positive at a minimum. (With Eq. 13.87 it
-        equals 1 - 1/(c_i eta), which is positive whenever n_i > 1.)
+        equals 1 - 1/(c_i eta), which is positive whenever n_i > 1.) NaN for an
+        idle stage, where the optimum sits on the bound n_i = 1 rather than at a
+        stationary point.
+    idle : numpy.ndarray of bool
+        True for a stage that the optimum leaves idle: n_i = 1, no propellant,
+        no mass (its payload ratio is then infinite). This happens below the
+        speed at which Eq. (13.87) would give that stage n_i <= 1; the stage is
+        best left out (see :func:`burnout_speed_range`).
     """
 
     burnout_velocity: float
@@ -365,11 +377,20 @@ class OptimalStagingResult:
     total_mass: float
     payload_fraction: float
     second_order: np.ndarray
+    idle: np.ndarray
 
     @property
     def n_stages(self):
-        """Number of stages N."""
+        """Number of stages N (idle ones included)."""
         return int(self.mass_ratios.size)
+
+    @property
+    def stage_delta_vs(self):
+        """The speed each stage adds, c_i ln n_i, Eq. (13.28) per stage [m/s] (0 if idle).
+
+        Their sum is the burnout speed, Eq. (13.80).
+        """
+        return frozen_array(self.isp * G0 * np.log(self.mass_ratios))
 
     def summary(self):
         """Return a short text table of the vehicle (speeds in km/s, masses in kg)."""
@@ -379,6 +400,11 @@ class OptimalStagingResult:
             f"eta = {self.eta * 1e3:.4f} s/km, m0 = {self.total_mass:,.1f} kg, "
             f"pi_PL = {self.payload_fraction:.4f}\n"
         )
+        if np.any(self.idle):
+            stages = ", ".join(str(i + 1) for i in np.flatnonzero(self.idle))
+            plural = "s" if np.count_nonzero(self.idle) > 1 else ""
+            head += (f"stage{plural} {stages} idle: at this speed the lightest vehicle leaves "
+                     f"{'them' if plural else 'it'} out (n = 1, no mass)\n")
         return head + str(self.stage_table())
 
     def stage_table(self):
@@ -392,7 +418,7 @@ class OptimalStagingResult:
                 f"{self.step_masses[i]:,.1f}",
                 f"{self.empty_masses[i]:,.1f}",
                 f"{self.propellant_masses[i]:,.1f}",
-                f"{self.payload_ratios[i]:.4f}",
+                "idle" if self.idle[i] else f"{self.payload_ratios[i]:.4f}",
             )
             for i in range(self.n_stages)
         ]
@@ -454,6 +480,97 @@ def step_masses(mass_ratios, *, structural_ratio, payload_mass):
     return frozen_array(_stack((n - 1) / (1 - n * eps), m_pl)[2])
 
 
+def _stage_inputs(isp, structural_ratio):
+    """Checked per-stage Isp and eps arrays and the exhaust velocities c_i = Isp_i g0."""
+    isp = as_float_array("isp", isp)
+    eps = as_float_array("structural_ratio", structural_ratio, length=isp.size)
+    for i, value in enumerate(isp):
+        require_positive(f"isp[{i}]", float(value))
+    for i, value in enumerate(eps):
+        require_open_unit(f"structural_ratio[{i}]", float(value))
+    with np.errstate(over="ignore"):
+        c = isp * G0  # Eq. (13.21), per stage
+        limit = float(np.sum(c * np.log(1 / eps)))
+    if not math.isfinite(limit):
+        raise ValueError(f"isp must give finite exhaust velocities, got {isp.tolist()}")
+    return isp, eps, c, limit
+
+
+def _speed_at(eta, c, eps, in_use):
+    """sum_i c_i ln n_i over the stages ``in_use``, n_i from Eq. (13.87) at ``eta``."""
+    n = (c[in_use] * eta - 1) / (c[in_use] * eps[in_use] * eta)
+    return float(np.sum(c[in_use] * np.log(n)))
+
+
+@dataclass(frozen=True, eq=False)
+class BurnoutSpeedRange:
+    """The burnout speeds that optimal staging of given stages can reach (Section 13.6).
+
+    Attributes
+    ----------
+    limit : float
+        ``sum_i c_i ln(1/eps_i)`` [m/s]: approached only as the vehicle mass grows
+        without bound, so every reachable speed is below it.
+    activation_speeds : numpy.ndarray
+        For each stage, stage 1 first, the burnout speed above which the optimum
+        gives it propellant (below it the stage is idle) [m/s]. The stage with the
+        largest c_i (1 - eps_i) starts at 0.
+    all_stages_above : float
+        The largest activation speed [m/s]: above it every stage carries
+        propellant and Eqs. (13.86)-(13.88) hold for all of them.
+    """
+
+    limit: float
+    activation_speeds: np.ndarray
+    all_stages_above: float
+
+    @property
+    def first_idle_stage(self):
+        """The stage (1-based) that is the last to be given propellant as the speed rises."""
+        return int(np.argmax(self.activation_speeds)) + 1
+
+
+def burnout_speed_range(isp, structural_ratio):
+    """The burnout speeds optimal staging can reach with given stages, and where each is used.
+
+    For a multiplier eta, Eq. (13.87) gives stage i a mass ratio above 1 only
+    when ``eta > 1 / (c_i (1 - eps_i))``; below that the lightest vehicle leaves
+    the stage idle (n_i = 1). The speed reached, ``sum_i c_i ln n_i`` with
+    those mass ratios, rises steadily with eta from 0 towards the limit
+    ``sum_i c_i ln(1/eps_i)``. Evaluating it at each stage's threshold gives the
+    speed from which that stage is worth its propellant.
+
+    Parameters
+    ----------
+    isp : sequence of float
+        Specific impulse of each stage, stage 1 first [s], each > 0.
+    structural_ratio : sequence of float
+        Structural ratio eps_i of each stage, each in (0, 1) [-].
+
+    Returns
+    -------
+    BurnoutSpeedRange
+        The limit, the speed above which each stage carries propellant and the
+        speed above which all of them do [m/s].
+
+    Examples
+    --------
+    The stages of Example 13.7 (400/350/300 s, eps 0.10/0.15/0.20):
+
+    >>> r = burnout_speed_range([400, 350, 300], [0.10, 0.15, 0.20])
+    >>> round(r.limit), round(r.all_stages_above), r.first_idle_stage
+    (20286, 7979, 3)
+    >>> r.activation_speeds.round().tolist()
+    [0.0, 3692.0, 7979.0]
+    """
+    _, eps, c, limit = _stage_inputs(isp, structural_ratio)
+    thresholds = 1 / (c * (1 - eps))
+    # at its own threshold a stage has n = 1: only the stages with lower thresholds count
+    activation = np.array([_speed_at(eta, c, eps, thresholds < eta) for eta in thresholds])
+    return BurnoutSpeedRange(limit=limit, activation_speeds=frozen_array(activation),
+                             all_stages_above=float(np.max(activation)))
+
+
 def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     """Minimum-mass N-stage vehicle for a burnout speed, Eqs. (13.85)-(13.93).
 
@@ -463,11 +580,16 @@ def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     the stack down), and the empty and propellant masses from Eqs. (13.89)
     and (13.90).
 
-    Every stage must carry propellant (n_i > 1) and have a finite mass
-    (n_i < 1/eps_i). The left side of Eq. (13.86) increases with eta: it is
-    smallest where the first n_i reaches 1, at eta = max_i 1/(c_i (1 - eps_i)),
-    and approaches ``sum_i c_i ln(1/eps_i)`` as eta grows without bound.
-    Between those speeds the root is unique and, by Eq. (13.93), a minimum.
+    In the logarithms of the mass ratios the objective, ln(m0/m_PL) of Eq.
+    (13.79), is convex and the speed constraint linear, so the minimum is unique.
+    Where Eq. (13.87) would give a stage a mass ratio of 1 or less (a low speed,
+    or a poor stage), that stage sits on its bound instead: the true minimum
+    leaves it *idle*, with n_i = 1, no propellant and no mass, and optimises the
+    others; the stationary condition then holds for the stages in use, with the
+    sum in Eq. (13.86) over those only. The result marks the idle stages. Every
+    burnout speed below ``sum_i c_i ln(1/eps_i)`` has such an optimum
+    (:func:`burnout_speed_range`); the left side of Eq. (13.86) rises with eta,
+    so the root is unique.
 
     Parameters
     ----------
@@ -484,74 +606,75 @@ def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     Returns
     -------
     OptimalStagingResult
-        eta [s/m], mass ratios, per-stage masses [kg] and the Eq. (13.93) check.
+        eta [s/m], mass ratios, per-stage masses [kg], the Eq. (13.93) check
+        and which stages are idle.
 
     Raises
     ------
     InfeasibleDesignError
         If ``burnout_velocity`` is at least ``sum_i c_i ln(1/eps_i)``, which the
-        stages approach only as their masses grow without bound; or so low that
-        the optimum would give some stage no propellant (n_i <= 1: use fewer
-        stages); or so close to the limit that the mass overflows a float.
+        stages approach only as their masses grow without bound, or so close to
+        it that the mass overflows a float.
+
+    Examples
+    --------
+    Example 13.7, 5000 kg to 10 km/s:
+
+    >>> r = optimal_staging(10e3, isp=[400, 350, 300], structural_ratio=[0.10, 0.15, 0.20],
+    ...                     payload_mass=5000)
+    >>> round(r.eta * 1e3, 4), r.mass_ratios.round(3).tolist()
+    (0.4668, [4.541, 2.507, 1.361])
+    >>> round(r.total_mass, -2)
+    191200.0
+
+    At 6 km/s the lightest vehicle built from these stages leaves the third idle:
+
+    >>> optimal_staging(6e3, isp=[400, 350, 300], structural_ratio=[0.10, 0.15, 0.20],
+    ...                 payload_mass=5000).idle.tolist()
+    [False, False, True]
     """
     v_bo = require_positive("burnout_velocity", burnout_velocity)
-    isp = as_float_array("isp", isp)
-    eps = as_float_array("structural_ratio", structural_ratio, length=isp.size)
-    for i, value in enumerate(isp):
-        require_positive(f"isp[{i}]", float(value))
-    for i, value in enumerate(eps):
-        require_open_unit(f"structural_ratio[{i}]", float(value))
+    isp, eps, c, v_max = _stage_inputs(isp, structural_ratio)
     m_pl = require_positive("payload_mass", payload_mass)
-
-    with np.errstate(over="ignore"):
-        c = isp * G0  # Eq. (13.21), per stage
-        v_max = float(np.sum(c * np.log(1 / eps)))
-    if not math.isfinite(v_max):
-        raise ValueError(f"isp must give finite exhaust velocities, got {isp.tolist()}")
     if v_bo >= v_max:
         raise InfeasibleDesignError(
             f"burnout_velocity must be < {v_max:.3f} m/s, the sum of c_i ln(1/eps_i) that these "
             f"stages approach only as their masses grow without bound, got {v_bo}"
         )
     margin = v_max - v_bo  # > 0
+    log_eps = np.log(eps)
 
     def excess_speed(eta):
-        # Eq. (13.86) written as sum c_i ln n_i - v_bo with ln n_i = ln(1/eps_i) + ln(1 - x_i),
-        # x_i = 1/(c_i eta); log1p keeps it accurate when eta is large (v_bo near v_max).
-        return margin + float(np.sum(c * np.log1p(-1 / (c * eta))))
+        # sum_i c_i ln n_i - v_bo with ln n_i = ln(1/eps_i) + max(ln(1 - x_i), ln eps_i),
+        # x_i = 1/(c_i eta): the max is the idle bound n_i = 1. log1p keeps it accurate when
+        # eta is large (v_bo near v_max).
+        x = 1 / (c * eta)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            log_1mx = np.where(x < 1, np.log1p(-np.minimum(x, 1.0)), -np.inf)
+        return margin + float(np.sum(c * np.maximum(log_1mx, log_eps)))
 
-    eta_low = float(np.max(1 / (c * (1 - eps))))  # the first n_i reaches 1 here
-    f_low = excess_speed(eta_low)
-    if f_low >= 0:
-        v_min = v_bo + f_low
-        stage = int(np.argmax(1 / (c * (1 - eps))))
-        raise InfeasibleDesignError(
-            f"burnout_velocity must be > {v_min:.3f} m/s for all {isp.size} stages to carry "
-            f"propellant (the optimum would give stage {stage + 1} a mass ratio <= 1; "
-            f"use fewer stages), got {v_bo}"
-        )
-    # sum c_i ln(1 - x_i) >= -2 sum c_i x_i = -2 N / eta once every x_i <= 1/2 (eta >= 2 eta_low),
-    # so excess_speed(eta_high) >= margin / 2 > 0 here; the loop is only a safeguard.
-    eta_high = max(2 * eta_low, 4 * isp.size / margin)
+    thresholds = 1 / (c * (1 - eps))  # stage i carries propellant for eta above its threshold
+    eta_low = float(np.min(thresholds))  # every stage idle: excess_speed = -v_bo < 0
+    # sum c_i ln(1 - x_i) >= -2 sum c_i x_i = -2 N / eta once every x_i <= 1/2 and every stage
+    # is in use (eta >= 2 max threshold), so excess_speed(eta_high) >= margin / 2 > 0 here;
+    # the loop is only a safeguard.
+    eta_high = max(2 * float(np.max(thresholds)), 4 * isp.size / margin)
     while excess_speed(eta_high) <= 0:
         eta_high *= 2
     eta = brentq(excess_speed, eta_low, eta_high, xtol=1e-15 * eta_low, rtol=_RTOL)
 
-    x = 1 / (c * eta)  # = 1 - eps_i n_i, in (0, 1 - eps_i)
-    n = (c * eta - 1) / (c * eps * eta)  # Eq. (13.87)
+    x = 1 / (c * eta)  # = 1 - eps_i n_i for a stage in use, in (0, 1 - eps_i)
     # Eq. (13.88): m_i = (n_i - 1)/(1 - n_i eps_i) * (mass above stage i). The initial mass of
     # stage i over that of stage i+1 is (1 - eps_i) n_i / (1 - eps_i n_i), Eqs. (13.76)-(13.77).
-    step_factor = (1 - eps - x) / (eps * x)  # (n_i - 1)/(1 - n_i eps_i), without cancellation
-    if np.any(step_factor <= 0):  # only by rounding, with v_bo a hair above the lowest speed
-        stage = int(np.argmin(step_factor))
-        raise InfeasibleDesignError(
-            f"burnout_velocity {v_bo} m/s is too low for all {isp.size} stages to carry "
-            f"propellant: the optimum gives stage {stage + 1} a mass ratio of 1 (use fewer stages)"
-        )
+    step_factor = np.maximum((1 - eps - x) / (eps * x), 0.0)  # (n_i - 1)/(1 - n_i eps_i) >= 0
+    idle = step_factor == 0.0
+    n = np.where(idle, 1.0, (c * eta - 1) / (c * eps * eta))  # Eq. (13.87), or the bound
     above, above_next, step = _stack(step_factor, m_pl)
     empty = eps * step  # Eq. (13.89)
     total = float(above[0])
-    second_order = eta * c * (eps * n - 1) ** 2 + 2 * eps * n - 1  # Eq. (13.93)
+    second_order = np.where(idle, np.nan, eta * c * (eps * n - 1) ** 2 + 2 * eps * n - 1)
+    with np.errstate(divide="ignore"):
+        payload_ratios = np.where(idle, np.inf, above_next / np.where(idle, 1.0, step))
     return OptimalStagingResult(
         burnout_velocity=v_bo,
         payload_mass=m_pl,
@@ -563,11 +686,18 @@ def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
         empty_masses=frozen_array(empty),
         propellant_masses=frozen_array(step - empty),  # Eq. (13.90)
         initial_masses=frozen_array(above),
-        payload_ratios=frozen_array(above_next / step),
+        payload_ratios=frozen_array(payload_ratios),
         total_mass=total,
         payload_fraction=m_pl / total,
         second_order=frozen_array(second_order),
+        idle=_frozen_bools(idle),
     )
+
+
+def _frozen_bools(values):
+    array = np.array(values, dtype=bool)
+    array.flags.writeable = False
+    return array
 
 
 @dataclass(frozen=True)

@@ -378,13 +378,14 @@ def test_staging_comparison_marks_example_13_7_and_the_restricted_vehicle():
     assert restricted == pytest.approx(5000 / root**3 / 1e3, rel=1e-4)
 
 
-def test_staging_comparison_stops_where_no_optimum_exists():
+def test_staging_comparison_follows_the_true_optimum_at_low_speeds():
     ax = figures.staging_comparison_figure(velocity_range=(4e3, 14e3)).axes[0]
     speeds, masses = ax.lines[0].get_xdata(), ax.lines[0].get_ydata()
-    assert np.isnan(masses[0])  # at 4 km/s the optimum gives a stage no propellant
-    with pytest.raises(ValueError, match="use fewer stages"):
-        optimal_staging(**examples.EXAMPLE_13_7.optimal_staging_inputs(burnout_velocity=4e3))
-    assert np.isfinite(masses[-1])
+    # at 4 km/s the lightest vehicle leaves stage 3 idle (n = 1, no mass)
+    low = optimal_staging(**examples.EXAMPLE_13_7.optimal_staging_inputs(burnout_velocity=4e3))
+    assert low.idle.tolist() == [False, False, True]
+    assert masses[0] == pytest.approx(low.total_mass / 1e3, rel=1e-12)
+    assert np.all(np.isfinite(masses))
     assert speeds[-1] == pytest.approx(14.0)
 
 

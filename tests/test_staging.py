@@ -20,6 +20,7 @@ from rocketlib import (
     InfeasibleDesignError,
     OptimalStagingResult,
     RestrictedStagingResult,
+    burnout_speed_range,
     burnout_velocity_limit,
     mass_ratio,
     optimal_staging,
@@ -498,11 +499,88 @@ def test_optimal_staging_rejects_unreachable_speed():
     assert issubclass(InfeasibleDesignError, ValueError)
 
 
-def test_optimal_staging_rejects_speed_too_low_for_all_stages():
-    # A good first stage alone already gives 100 m/s at a small mass; the optimum of Eq. (13.87)
-    # would give the poor second stage n <= 1 (no propellant), so N = 2 has no optimum.
-    with pytest.raises(InfeasibleDesignError, match="burnout_velocity must be > .* stage 2"):
-        optimal_staging(100.0, isp=[450, 200], structural_ratio=[0.1, 0.3], payload_mass=1.0)
+def test_low_speed_leaves_the_poor_stage_idle():
+    # A good first stage alone gives 100 m/s at a small mass; Eq. (13.87) would give the poor
+    # second stage n <= 1, so the true optimum leaves it idle: the one-stage vehicle of the
+    # rocket equation, n1 = exp(v / c1), m0 = m_PL (1 + (n1 - 1)/(1 - n1 eps1)) (Eq. 13.88).
+    r = optimal_staging(100.0, isp=[450, 200], structural_ratio=[0.1, 0.3], payload_mass=1.0)
+    n1 = math.exp(100.0 / (450 * G0))
+    assert r.idle.tolist() == [False, True]
+    assert r.mass_ratios.tolist() == pytest.approx([n1, 1.0], rel=1e-12)
+    assert r.total_mass == pytest.approx(1 + (n1 - 1) / (1 - n1 * 0.1), rel=1e-12)
+    assert r.step_masses[1] == 0.0 and r.propellant_masses[1] == 0.0
+    assert math.isinf(r.payload_ratios[1]) and math.isnan(r.second_order[1])
+    assert r.second_order[0] > 0
+    assert r.stage_delta_vs.tolist() == pytest.approx([100.0, 0.0], abs=1e-9)
+    assert "stage 2 idle" in r.summary()
+    assert r.stage_table().rows[1][-1] == "idle"
+    with pytest.raises(ValueError, match="read-only"):
+        r.idle[0] = True
+
+
+def test_burnout_speed_range_of_example_13_7():
+    r = burnout_speed_range(EX_13_7["isp"], EX_13_7["structural_ratio"])
+    c = np.array(EX_13_7["isp"]) * G0
+    eps = np.array(EX_13_7["structural_ratio"])
+    assert r.limit == pytest.approx(float(np.sum(c * np.log(1 / eps))), rel=1e-15)
+    # Stage 3 (300 s, 0.20) has the lowest c (1 - eps), so it is the last to get propellant: at
+    # eta = 1/(c3 (1 - eps3)) the other two have the mass ratios of Eq. (13.87).
+    eta = 1 / (c[2] * (1 - eps[2]))
+    by_hand = sum(c[i] * math.log((c[i] * eta - 1) / (c[i] * eps[i] * eta)) for i in (0, 1))
+    assert r.first_idle_stage == 3
+    assert r.all_stages_above == pytest.approx(by_hand, rel=1e-12)
+    assert r.activation_speeds[0] == 0.0  # the best stage is used at any speed
+    # Example 13.7's 10 km/s is above it: all three stages in use
+    assert r.all_stages_above < EX_13_7["burnout_velocity"] < r.limit
+    below = optimal_staging(**{**EX_13_7, "burnout_velocity": 0.999 * r.all_stages_above})
+    above = optimal_staging(**{**EX_13_7, "burnout_velocity": 1.001 * r.all_stages_above})
+    assert below.idle.tolist() == [False, False, True]
+    assert not above.idle.any() and above.mass_ratios[2] == pytest.approx(1.0, abs=2e-3)
+
+
+def _brute_force_total_mass(isp, eps, v, m_pl):
+    """Lightest vehicle by SLSQP over u_i = ln n_i in [0, ln(1/eps_i)), sum c_i u_i = v.
+
+    The masses are stacked by hand from the top (Eq. 13.75 per stage), not with rocketlib.
+    """
+    c, eps = np.asarray(isp) * G0, np.asarray(eps)
+    u_max = np.log(1 / eps)
+
+    def log_mass(u):  # ln(m0/m_PL) = sum ln[(1 - eps) n / (1 - eps n)], Eq. (13.79)
+        n = np.exp(u)
+        return float(np.sum(np.log((1 - eps) * n / (1 - eps * n))))
+
+    start = u_max * v / float(np.sum(c * u_max))  # the same fraction of each stage's limit
+    best = minimize(log_mass, start, method="SLSQP",
+                    bounds=[(0.0, b * (1 - 1e-9)) for b in u_max],
+                    constraints=[{"type": "eq", "fun": lambda u: (c @ u - v) / v}],
+                    options={"ftol": 1e-15, "maxiter": 1000})
+    assert best.success, best.message
+    mass = m_pl
+    for n_i, e_i in zip(np.exp(best.x)[::-1], eps[::-1], strict=True):
+        mass += (n_i - 1) / (1 - n_i * e_i) * mass
+    return mass, best.x
+
+
+def test_optimal_staging_against_brute_force_on_random_designs():
+    # 1-5 stages with random Isp and eps at random speeds, a good share of them low enough
+    # for some stages to be idle (seeded: the same designs on every run).
+    rng = np.random.default_rng(20261215)
+    idle_designs = 0
+    for _ in range(60):
+        n = int(rng.integers(1, 6))
+        isp = rng.uniform(200.0, 460.0, n)
+        eps = rng.uniform(0.05, 0.3, n)
+        limit = float(np.sum(isp * G0 * np.log(1 / eps)))
+        v = limit * rng.uniform(0.02, 0.85)
+        r = optimal_staging(v, isp=isp, structural_ratio=eps, payload_mass=1000.0)
+        mass, u = _brute_force_total_mass(isp, eps, v, 1000.0)
+        assert r.total_mass == pytest.approx(mass, rel=1e-6)
+        assert r.total_mass <= mass * (1 + 1e-9)  # never heavier than what SLSQP finds
+        assert r.idle.tolist() == (u < 1e-6).tolist()
+        assert r.stage_delta_vs.sum() == pytest.approx(v, rel=1e-12)
+        idle_designs += bool(r.idle.any())
+    assert idle_designs >= 10
 
 
 # ---------------------------------------------------------------------------------------
