@@ -16,6 +16,7 @@ from rocketlib.examples import EXAMPLE_13_2
     specific_impulse,
     thrust,
 )
+from rocketlib.examples import EXAMPLE_13_2
 
 # A nozzle worked by hand (independent arithmetic, not our output):
 #   mdot = 100 kg/s, c_a = 3000 m/s, p_e = 50 kPa, A_e = 0.5 m^2
