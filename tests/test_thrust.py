@@ -8,7 +8,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rocketlib import (
-from rocketlib.examples import EXAMPLE_13_2
     G0,
     effective_exhaust_velocity,
     exhaust_velocity,
