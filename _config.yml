@@ -40,6 +40,7 @@ sphinx:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
     unique_scripts: book/_ext  # Sphinx 7.4 writes some inline scripts twice: a console error
+    live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true

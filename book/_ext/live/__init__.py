@@ -1,0 +1,104 @@
+"""Sphinx extension: the HTML book made live, with Python running in the reader's browser.
+
+* Beside each of Figs 13.3, 13.4 and 13.8 (the figures whose names are in
+  ``FIGURES``) it puts a ``<button data-live-figure="13.3">``. A click runs the
+  figure's explorer of :mod:`rocketlib.widgets` under Pyodide in a Web Worker
+  (``live.js``, ``worker.js``, ``host.py``) and swaps the static image for the live
+  one. The button is ``hidden`` until the script runs, so a page read without
+  JavaScript shows the static figure and no dead control.
+* It copies the verified runtime (``runtime.py``: Pyodide, the closure of the
+  packages the explorers import, rocketlib's wheel) into ``_static/live/``.
+* Nothing of the runtime is requested before a click: pages only carry the small
+  ``live.js`` and ``live.css``.
+
+Where the runtime cannot be fetched or verified (no registry, a hash mismatch), the
+book builds without the live parts and says so; no button is inserted.
+Set ``LIVE_BOOK=0`` to build without them on purpose.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+from docutils import nodes
+from sphinx.util import logging
+
+from . import runtime
+
+logger = logging.getLogger(__name__)
+HERE = Path(__file__).resolve().parent
+
+# figure name (its id in the page) -> (the chapter's figure number, explorer function)
+FIGURES = {
+    "fig-13-3": ("13.3", "gravity_turn_explorer"),
+    "fig-13-4": ("13.4", "payload_ratio_explorer"),
+    "fig-13-8": ("13.8", "stage_count_explorer"),
+}
+ASSETS = ("live.js", "live.css", "worker.js", "host.py")
+
+
+def _init(app):
+    app.live_pages = set()
+    app.live_ok = False
+    if os.environ.get("LIVE_BOOK", "1") == "0" or app.builder.format != "html":
+        return
+    try:
+        runtime.fetch()
+    except (runtime.VerificationError, ConnectionError, OSError) as error:
+        logger.info(f"live book: LEFT OUT: the in-browser runtime is not available ({error}); "
+                    "the static book is built without live figures", color="red")
+        return
+    app.live_ok = True
+
+
+def _button(number, explorer, figure_id):
+    return (
+        f'<div class="live-figure">'
+        f'<button type="button" class="live-button" hidden data-live-figure="{number}" '
+        f'data-explorer="{explorer}" data-figure-id="{figure_id}">'
+        f"Run Fig. {number} live in your browser</button>"
+        f'<p class="live-status" role="status" aria-live="polite"></p></div>'
+    )
+
+
+def _insert(app, doctree, docname):
+    if not app.live_ok:
+        return
+    for figure in list(doctree.findall(nodes.figure)):
+        found = [i for i in figure["ids"] if i in FIGURES]
+        if not found:
+            continue
+        number, explorer = FIGURES[found[0]]
+        raw = nodes.raw("", _button(number, explorer, found[0]), format="html")
+        # after the cell output that holds the figure, not inside the figure
+        anchor = figure.parent if isinstance(figure.parent, nodes.container) else figure
+        anchor.parent.insert(anchor.parent.index(anchor) + 1, raw)
+        app.live_pages.add(docname)
+
+
+def _page(app, pagename, templatename, context, doctree):
+    if pagename in app.live_pages:
+        app.add_js_file("live/live.js", defer="defer")
+        app.add_css_file("live/live.css")
+
+
+def _finish(app, exception):
+    if exception is not None or not app.live_ok:
+        return
+    dest = Path(app.outdir) / "_static" / "live"
+    manifest = runtime.assemble(dest)
+    for name in ASSETS:
+        shutil.copy2(HERE / name, dest / name)
+    logger.info(f"live book: Pyodide {manifest['pyodide']}, {len(manifest['packages'])} packages, "
+                f"{manifest['bytes'] / 1e6:.1f} MB in {dest}, live figures on "
+                f"{len(app.live_pages)} page(s)")
+
+
+def setup(app):
+    app.connect("builder-inited", _init)
+    app.connect("doctree-resolved", _insert)
+    app.connect("html-page-context", _page)
+    app.connect("build-finished", _finish)
+    return {"parallel_read_safe": True, "parallel_write_safe": False}

@@ -1,0 +1,113 @@
+"""rocketlib: the physics of Chapter 13 (rocket vehicle dynamics) as a small library.
+
+Every public name can be imported from the package itself. Units are SI in and
+out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
+"""
+
+from rocketlib._validation import InfeasibleDesignError
+from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
+from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
+from rocketlib.integrators import rkf45
+from rocketlib.lagrange import ConstrainedExtremum, extrema_on_circle
+from rocketlib.orbits import (
+    MU_EARTH,
+    OMEGA_EARTH,
+    circular_orbit_speed,
+    launch_delta_v,
+    surface_rotation_speed,
+)
+from rocketlib.performance import (
+    RoundTripResult,
+    SoundingRocketResult,
+    SoundingStage,
+    StagedSoundingResult,
+    burn_time,
+    delta_v,
+    propellant_fraction,
+    round_trip_vehicle,
+    sounding_rocket,
+    staged_sounding_rocket,
+)
+from rocketlib.staging import (
+    OptimalStagingResult,
+    RestrictedStagingResult,
+    Stage,
+    burnout_velocity_limit,
+    mass_ratio,
+    optimal_staging,
+    payload_for_delta_v,
+    payload_ratio,
+    restricted_staging,
+    stage_delta_vs,
+    staged_delta_v,
+    step_masses,
+)
+from rocketlib.thrust import (
+    effective_exhaust_velocity,
+    exhaust_velocity,
+    mass_flow_rate,
+    specific_impulse,
+    thrust,
+)
+from rocketlib.trajectory import (
+    GravityTurnResult,
+    dynamic_pressure,
+    flight_path_angle_rate,
+    gravity,
+    pitchover_angle_for,
+    simulate_gravity_turn,
+)
+
+__all__ = [
+    "ATM",
+    "G0",
+    "MU_EARTH",
+    "OMEGA_EARTH",
+    "R_EARTH",
+    "RHO0",
+    "SCALE_HEIGHT",
+    "ConstrainedExtremum",
+    "GravityTurnResult",
+    "InfeasibleDesignError",
+    "OptimalStagingResult",
+    "RestrictedStagingResult",
+    "RoundTripResult",
+    "SoundingRocketResult",
+    "SoundingStage",
+    "Stage",
+    "StagedSoundingResult",
+    "burn_time",
+    "burnout_velocity_limit",
+    "circular_orbit_speed",
+    "delta_v",
+    "density",
+    "dynamic_pressure",
+    "effective_exhaust_velocity",
+    "exhaust_velocity",
+    "extrema_on_circle",
+    "flight_path_angle_rate",
+    "gravity",
+    "launch_delta_v",
+    "mach_number",
+    "mass_flow_rate",
+    "mass_ratio",
+    "optimal_staging",
+    "payload_for_delta_v",
+    "payload_ratio",
+    "pitchover_angle_for",
+    "pressure",
+    "propellant_fraction",
+    "restricted_staging",
+    "rkf45",
+    "round_trip_vehicle",
+    "simulate_gravity_turn",
+    "sounding_rocket",
+    "specific_impulse",
+    "speed_of_sound",
+    "stage_delta_vs",
+    "staged_delta_v",
+    "staged_sounding_rocket",
+    "step_masses",
+    "surface_rotation_speed",
+    "thrust",
+]
