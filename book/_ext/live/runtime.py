@@ -224,6 +224,30 @@ def _rocketlib_wheel(dest: Path) -> Path:
     return target
 
 
+def _font_cache(dest: Path, official: dict) -> str | None:
+    """matplotlib's font cache, built once under Pyodide in Node (fontcache.mjs) and cached.
+
+    Building it takes several seconds in WebAssembly; shipped with the runtime, the
+    reader's browser skips that on every cold start. None where Node is missing.
+    """
+    key = official["packages"]["matplotlib"]["sha256"][:16]
+    cached = list((CACHE / "fontcache" / key).glob("fontlist*.json"))
+    if not cached:
+        if shutil.which("node") is None:
+            return None
+        out = CACHE / "fontcache" / key / "fontlist.json.tmp"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        done = subprocess.run(["node", str(HERE / "fontcache.mjs"), str(dest), str(out)],
+                              capture_output=True, text=True)
+        if done.returncode:
+            raise RuntimeError(f"building matplotlib's font cache failed:\n{done.stderr[-1500:]}")
+        name = done.stdout.strip().splitlines()[-1]
+        out.rename(out.with_name(name))
+        cached = [out.with_name(name)]
+    shutil.copy2(cached[0], dest / cached[0].name)
+    return cached[0].name
+
+
 def assemble(dest: Path, tests: bool = False) -> dict:
     """Copy the verified closure into ``dest`` (pyodide/ and wheels/) and describe it."""
     fetch(tests=tests)
@@ -250,8 +274,10 @@ def assemble(dest: Path, tests: bool = False) -> dict:
         "pyodide": PINS["pyodide"]["version"],
         "packages": names,
         "wheels": wheels + [rocketlib.name],
-        "bytes": sum(p.stat().st_size for p in dest.rglob("*") if p.is_file()),
     }
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    manifest["fontcache"] = _font_cache(dest, official)
+    manifest["bytes"] = sum(p.stat().st_size for p in dest.rglob("*") if p.is_file())
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     return manifest
 

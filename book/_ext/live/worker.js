@@ -8,6 +8,12 @@
 
 const base = new URL("./", self.location.href); // .../_static/live/
 let pyodide = null;
+const INSTALL_FONT_CACHE = `
+import importlib.util, os
+folder = importlib.util.find_spec("matplotlib").submodule_search_locations[0]
+with open(os.path.join(folder, "fontlist.json"), "w") as f:
+    f.write(fontlist)
+del fontlist`;
 let host = null;
 
 const status = (text) => self.postMessage({ type: "status", text });
@@ -27,6 +33,12 @@ async function start(explorer) {
   const t2 = performance.now();
   status("Starting the explorer…");
   const hostSource = await (await fetch(new URL("host.py", base))).text();
+  // matplotlib's font cache, built at build time: building it here would take seconds.
+  // (Pyodide's matplotlib reads it from matplotlib/fontlist.json.)
+  if (manifest.fontcache) {
+    pyodide.globals.set("fontlist", await (await fetch(new URL(manifest.fontcache, base))).text());
+    pyodide.runPython(INSTALL_FONT_CACHE);
+  }
   pyodide.runPython('import os; os.environ["MPLBACKEND"] = "Agg"');
   const module = pyodide.runPython(
     `import types\nm = types.ModuleType("live_host")\nexec(${JSON.stringify(hostSource)}, m.__dict__)\nm`);
