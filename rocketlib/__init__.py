@@ -60,6 +60,23 @@ from rocketlib.trajectory import (
     simulate_gravity_turn,
 )
 
+# Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
+# (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).
+_LAZY_SUBMODULES = ("examples", "exercises")
+
+
+def __getattr__(name):
+    if name in _LAZY_SUBMODULES:
+        import importlib
+
+        return importlib.import_module(f"rocketlib.{name}")
+    raise AttributeError(f"module 'rocketlib' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted([*globals(), *_LAZY_SUBMODULES])
+
+
 __all__ = [
     "ATM",
     "G0",

@@ -289,7 +289,7 @@ def test_wrong_unit_gets_a_hint(exercise_id):
             assert f"unit=\"{other}\"" in str(result), str(result)
             assert f"expects {part.unit}" in str(result)
             # ... and with that unit declared, it is right
-            assert check(exercise_id, {part.name: (value, other)}).correct
+            assert check(exercise_id, {part.name: (value, other)}).parts[0].correct
             hinted += 1
     if exercise.parts[0].unit and len(exercise.parts) == 1:
         part = exercise.parts[0]
@@ -315,7 +315,8 @@ def test_printed_answers_that_we_do_not_reproduce():
     result = check("P13.6", 1125)
     assert not result.correct and str(result).startswith("P13.6: Close")
     # Problem 13.4's printed n and delta-v are accepted (n = 2.039, delta-v = 6.500 km/s).
-    assert check("P13.4", {"n": 2.04, "delta_v": (6.50, "km/s")}).correct
+    printed = check("P13.4", {"n": 2.04, "delta_v": (6.50, "km/s")})
+    assert all(p.correct for p in printed.parts) and not printed.complete
 
 
 # ---------------------------------------------------------------------------------------------
@@ -429,3 +430,109 @@ def test_glue_exercises_rejects_an_unknown_section():
 
     with pytest.raises(ValueError, match=r"section must be one of \['13.2'"):
         glue_exercises("13.9")
+
+
+# ---------------------------------------------------------------------------------------------
+# Complete answers, pairs, the Isp <-> c hint, discoverability
+# ---------------------------------------------------------------------------------------------
+
+
+def test_correct_only_when_every_part_is_answered_and_right():
+    answers = independent("E13.3.2")
+    partial = check("E13.3.2", {"isp": answers["isp"]})
+    assert partial.parts[0].correct
+    assert not partial.correct and not partial.complete
+    assert partial.unanswered == ("burn_time",)
+    full = check("E13.3.2", answers)
+    assert full.correct and full.complete and full.unanswered == ()
+    one_wrong = check("E13.3.2", {**answers, "burn_time": 2 * answers["burn_time"]})
+    assert one_wrong.complete and not one_wrong.correct
+
+
+def test_a_single_part_takes_a_value_unit_pair_and_numpy_numbers():
+    speed = independent("E13.2.2")["speed"]
+    assert check("E13.2.2", (speed / 1e3, "km/s")).correct
+    assert check("E13.2.2", (np.float64(speed), None)).correct
+    assert check("E13.2.2", np.array(speed)).correct  # a 0-d array is a number
+    assert check("E13.2.2", {"speed": (np.float32(speed / 1e3), "km/s")}).correct
+    with pytest.raises(ValueError, match="unit must be None when answer is a"):
+        check("E13.2.2", (speed, "m/s"), unit="m/s")
+    with pytest.raises(ValueError, match=r"\(number, unit\) pair"):
+        check("E13.2.2", (speed,))
+
+
+def test_specific_impulse_given_as_exhaust_velocity_gets_a_hint():
+    isp = independent("E13.3.2")["isp"]
+    for answer in ({"isp": isp * G0}, {"isp": (isp * G0 / 1e3, "km/s")}):
+        text = str(check("E13.3.2", answer))
+        assert "c = Isp g0" in text and "c / g0" in text, text
+    isp_min = independent("E13.5.2")["isp"]
+    assert "c = Isp g0" in str(check("E13.5.2", isp_min * G0))
+    # ... and the reverse: an exhaust velocity given as a specific impulse
+    c = independent("E13.3.1")["c_vacuum"]
+    for answer in ({"c_vacuum": c / G0}, {"c_vacuum": (c / G0, "s")}):
+        assert "c = Isp g0, in m/s" in str(check("E13.3.1", answer))
+    # a burn time (also in s) never gets that hint
+    burn = independent("E13.3.2")["burn_time"]
+    assert "Isp" not in str(check("E13.3.2", {"burn_time": burn * G0}))
+
+
+def test_parts_declare_known_si_units_checked_at_registration():
+    with pytest.raises(ValueError, match="unit of part 'v' must be one of"):
+        Part("v", "speed", "mph")
+    with pytest.raises(ValueError, match="must be the SI unit of its dimension \\('m/s'"):
+        Part("v", "speed", "km/s")
+    with pytest.raises(ValueError, match="exactly one of rel_tol > 0 and abs_tol > 0"):
+        Part("v", "speed", "m/s", rel_tol=0.01, abs_tol=1.0)
+    with pytest.raises(ValueError, match="a specific impulse part is in s"):
+        Part("isp", "specific impulse", "m/s", kind="specific impulse")
+
+
+def test_registering_a_bad_or_duplicate_exercise_fails():
+    from rocketlib.exercises import exercise
+
+    with pytest.raises(ValueError, match="already registered"):
+        exercise("P13.2", section="13.4", title="t", question="q?",
+                 parts=(Part("x", "x", "m"),))
+    with pytest.raises(ValueError, match="distinct names"):
+        exercise("X.1", section="13.4", title="t", question="q?",
+                 parts=(Part("x", "x", "m"), Part("x", "y", "m")))
+    with pytest.raises(ValueError, match="title must be one line"):
+        exercise("X.2", section="13.4", title="two\nlines", question="q?",
+                 parts=(Part("x", "x", "m"),))
+    assert "X.1" not in EXERCISES and "X.2" not in EXERCISES
+
+
+def test_every_solver_returns_its_parts():
+    from rocketlib.exercises.registry import solution
+
+    for exercise_id, ex in EXERCISES.items():
+        values = solution(exercise_id)
+        assert tuple(values) == ex.part_names
+        assert all(math.isfinite(v) for v in values.values())
+
+
+def test_list_exercises_and_print_exercise():
+    from rocketlib.exercises import list_exercises
+
+    listed = list_exercises(section="13.4")
+    assert [e.id for e in listed] == [e.id for e in EXERCISES.values() if e.section == "13.4"]
+    assert str(listed).splitlines()[0].split()[0] == "P13.1"
+    assert all(e.title in str(listed) for e in listed)
+    assert len(list_exercises()) == len(EXERCISES)
+    with pytest.raises(ValueError, match=r"section must be one of \['13.2'"):
+        list_exercises(section="13.9")
+    text = str(EXERCISES["P13.4"])
+    assert text.startswith("P13.4: ") and EXERCISES["P13.4"].question in text
+    assert "check(" in text and "`" not in text and "*" not in text
+
+
+def test_import_rocketlib_gives_the_exercises_lazily():
+    import subprocess
+    import sys
+
+    code = ("import sys, rocketlib; assert 'rocketlib.exercises' not in sys.modules; "
+            "print(len(rocketlib.exercises.EXERCISES))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert int(out) == len(EXERCISES)
