@@ -42,6 +42,7 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import (
     InfeasibleDesignError,
+    frozen_array,
     require_greater,
     require_in_interval,
     require_positive,
@@ -203,9 +204,12 @@ class _Vehicle:
         return 2 * (a_thrust - a_drag - g * sin_g) - v * v * sin_g / SCALE_HEIGHT
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GravityTurnResult:
     """A simulated gravity-turn ascent (Example 13.3). SI units, angles in degrees.
+
+    Like the other results, it is frozen with read-only arrays, and two results
+    compare equal only when they are the same object.
 
     Attributes
     ----------
@@ -258,6 +262,11 @@ class GravityTurnResult:
     impacted: bool
     impact_time: float | None
     integrator: str
+
+    def __post_init__(self):
+        for name in ("t", "speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure",
+                     "mach"):
+            object.__setattr__(self, name, frozen_array(getattr(self, name)))
 
     def in_chapter_units(self):
         """The twelve quantities of the chapter's printed output, in its order and units.

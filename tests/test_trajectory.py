@@ -169,6 +169,11 @@ def test_result_arrays():
     assert not r.impacted and r.impact_time is None
     with pytest.raises(dataclasses.FrozenInstanceError):
         r.burnout_speed = 0.0
+    for name in ("t", "speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure", "mach"):
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(r, name)[0] = 1.0
+    again = simulate_gravity_turn(**EXAMPLE)
+    assert r == r and r != again  # identity, like the other results: no elementwise ==
     assert "drag loss [km/s]" in r.summary()
 
 
