@@ -39,17 +39,20 @@ clean-notebooks:
 	$(BIN)/python book/_ext/clean_notebooks.py
 
 # The book's prose must be our own: no long word runs shared with the chapter text (the
-# workplace's checker, beside the repository; skipped where it is not there).
+# workplace's checker, beside the repository; skipped where it is not there). It reads the
+# book and rocketlib's string literals: docstrings and the exercise questions.
 PROSE_CHECK := ../shared/tools/prose_overlap.py
 prose: $(STAMP)
 ifeq ($(wildcard $(PROSE_CHECK)),)
 	@echo "SKIPPED the prose check: $(PROSE_CHECK) is not there"
 else
-	$(BIN)/python $(PROSE_CHECK) book
+	$(BIN)/python $(PROSE_CHECK) book rocketlib
 endif
 
+# The unit tests, and the numpydoc Examples of every rocketlib module run as doctests.
 unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
+	$(BIN)/python -m pytest --doctest-modules rocketlib -p no:randomly -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
 # (image outputs are not compared: figures are cell outputs, never glued).

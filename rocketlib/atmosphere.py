@@ -54,6 +54,13 @@ def density(altitude, *, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     -------
     float or numpy.ndarray
         Density rho [kg/m^3], shaped like ``altitude``.
+
+    Examples
+    --------
+    At one scale height the density is 1/e of its sea-level value:
+
+    >>> round(density(7.5e3), 4)
+    0.4507
     """
     h = _finite_array("altitude", altitude)
     require_positive("sea_level_density", sea_level_density)

@@ -66,7 +66,8 @@ def glue_numbers(**values):
 
     ``glue_numbers(v_bo_kms=r.burnout_speed / 1e3, h_bo_km=r.burnout_altitude / 1e3)``
     does what ``glue("v_bo_kms", rounded(...), display=False)`` did once per name;
-    the text then shows them with ``{glue:text}`\\`v_bo_kms:.3f\\```.
+    the page's text then shows each with a ``glue:text`` role and a format, e.g.
+    ``v_bo_kms:.3f``.
 
     Parameters
     ----------

@@ -88,6 +88,14 @@ def extrema_on_circle(function, *, center=(0.0, 0.0), radius=1.0, samples=3600):
     ValueError
         For invalid input, or if the function is constant on the circle
         (every point is then stationary).
+
+    Examples
+    --------
+    Problem 13.5, z = (x + y)^2 on (x - 1)^2 + y^2 = 1:
+
+    >>> found = extrema_on_circle(lambda x, y: (x + y) ** 2, center=(1.0, 0.0), radius=1.0)
+    >>> [(e.kind, round(e.value, 4)) for e in found]
+    [('minimum', 0.0), ('minimum', 0.0), ('maximum', 0.1716), ('maximum', 5.8284)]
     """
     if not callable(function):
         raise ValueError(f"function must be callable as function(x, y), got {function!r}")

@@ -55,6 +55,13 @@ def circular_orbit_speed(altitude):
     -------
     float
         The inertial speed of the circular orbit [m/s].
+
+    Examples
+    --------
+    At the earth's surface (Section 13.5: 7.905 km/s):
+
+    >>> round(circular_orbit_speed(0.0))
+    7905
     """
     h = require_nonnegative("altitude", altitude)
     return math.sqrt(MU_EARTH / (R_EARTH + h))
@@ -104,6 +111,13 @@ def launch_delta_v(orbit_altitude, *, latitude_deg, losses):
     -------
     float
         The delta-v the vehicle's stages must provide [m/s].
+
+    Examples
+    --------
+    Problem 13.2: a 300 km orbit from Kennedy Space Center with 2 km/s of losses:
+
+    >>> round(launch_delta_v(300e3, latitude_deg=28.5, losses=2e3))
+    9317
     """
     losses = require_nonnegative("losses", losses)
     return circular_orbit_speed(orbit_altitude) - surface_rotation_speed(latitude_deg) + losses

@@ -138,6 +138,13 @@ def burn_time(isp, *, mass_ratio, thrust_to_weight):
     -------
     float
         Burn time [s].
+
+    Examples
+    --------
+    Example 13.3's burn time (n = 7, Isp 390 s, T/W = 1.4):
+
+    >>> round(burn_time(390, mass_ratio=7, thrust_to_weight=1.4), 3)
+    238.776
     """
     isp = require_positive("isp", isp)
     n = require_greater("mass_ratio", mass_ratio, 1)
@@ -256,6 +263,15 @@ def sounding_rocket(m0, *, mf, mdot, isp):
     ------
     ValueError
         For invalid input, including a thrust too small to lift off.
+
+    Examples
+    --------
+    Example 13.2 (68 t, n = 7, Isp 390 s, 933.91 kN):
+
+    >>> from rocketlib.examples import EXAMPLE_13_2
+    >>> r = sounding_rocket(**EXAMPLE_13_2.sounding_rocket_inputs())
+    >>> round(r.burnout_time, 1), round(r.burnout_speed), round(r.max_altitude / 1e3, 1)
+    (238.8, 5102, 1664.6)
     """
     m0 = require_positive("m0", m0)
     mf = require_positive("mf", mf)
@@ -550,6 +566,15 @@ def round_trip_vehicle(delta_v_out, *, delta_v_back, isp, payload_mass, propella
         If ``propellant_ratio`` is at most ``n2 (n1 - 1) / (n2 - 1)``: with so
         little outbound propellant no vehicle, however heavy, takes the payload
         out and still has the propellant to come back.
+
+    Examples
+    --------
+    Problem 13.3's tug (4.22 km/s each way, 450 s, 3500 kg, four times the propellant out):
+
+    >>> r = round_trip_vehicle(4.22e3, delta_v_back=4.22e3, isp=450, payload_mass=3500,
+    ...                        propellant_ratio=4)
+    >>> round(r.empty_mass)
+    2502
     """
     dv_out = require_positive("delta_v_out", delta_v_out)
     dv_back = require_positive("delta_v_back", delta_v_back)

@@ -142,6 +142,13 @@ def payload_ratio(mass_ratio, structural_ratio):
     -------
     float
         The payload ratio lambda = m_PL / (m_E + m_p) >= 0 [-].
+
+    Examples
+    --------
+    The inverse of :func:`mass_ratio` (Section 13.5: eps 0.1, n = 7):
+
+    >>> round(payload_ratio(7.0, 0.1), 12)
+    0.05
     """
     eps = require_open_unit("structural_ratio", structural_ratio)
     n = require_real("mass_ratio", mass_ratio)
@@ -171,6 +178,13 @@ def burnout_velocity_limit(isp, *, structural_ratio, payload_fraction):
     -------
     float
         The limiting burnout speed [m/s].
+
+    Examples
+    --------
+    Examples 13.4 and 13.5 (Isp 350 s, epsilon 0.15, pi_PL 0.05):
+
+    >>> round(burnout_velocity_limit(350, structural_ratio=0.15, payload_fraction=0.05))
+    8743
     """
     isp = require_positive("isp", isp)
     eps = require_open_unit("structural_ratio", structural_ratio)
@@ -277,6 +291,15 @@ def restricted_staging(n_stages, *, isp, structural_ratio, payload_fraction, pay
     -------
     RestrictedStagingResult
         Burnout speed [m/s], common ratios and per-stage masses [kg].
+
+    Examples
+    --------
+    Example 13.4(b), two similar stages:
+
+    >>> r = restricted_staging(2, isp=350, structural_ratio=0.15, payload_fraction=0.05,
+    ...                        payload_mass=10_000)
+    >>> round(r.burnout_velocity), r.empty_masses.round().tolist()
+    (7407, [23292.0, 5208.0])
     """
     n = require_int_at_least("n_stages", n_stages, 1)
     isp = require_positive("isp", isp)
@@ -767,6 +790,15 @@ def staged_delta_v(stages, payload_mass):
     -------
     float
         The total velocity increment [m/s].
+
+    Examples
+    --------
+    Example 13.4(b)'s two stages with their printed masses:
+
+    >>> stages = [Stage(propellant_mass=131_990, empty_mass=23_292, isp=350),
+    ...           Stage(propellant_mass=29_513, empty_mass=5208, isp=350)]
+    >>> round(staged_delta_v(stages, 10_000))
+    7407
     """
     stages = _validated_stages(stages)
     m_pl = require_nonnegative("payload_mass", payload_mass)
@@ -821,6 +853,16 @@ def payload_for_delta_v(delta_v, stages):
     InfeasibleDesignError
         If even with no payload the stages give no more than ``delta_v``
         (the message gives that zero-payload delta-v).
+
+    Examples
+    --------
+    Problem 13.2's launcher, for the delta-v of :func:`rocketlib.launch_delta_v`:
+
+    >>> from rocketlib import launch_delta_v
+    >>> from rocketlib.examples import PROBLEM_13_2
+    >>> dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
+    >>> round(payload_for_delta_v(dv, PROBLEM_13_2.stages), -1)
+    110770.0
     """
     dv = require_positive("delta_v", delta_v)
     stages = _validated_stages(stages)

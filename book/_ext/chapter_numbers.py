@@ -9,6 +9,14 @@ other label. This sets ``math_numfig = False`` (no section-based equation number
 Figures: their captions carry the chapter's number ("Fig. 13.3 ..."), so Sphinx's own
 figure numbering ("Fig. 1") is dropped. Tables, code blocks and exercises stay numbered.
 Refer to a figure with ``{ref}`` or ``[Fig. 13.3](label)``; ``{numref}`` to a figure warns.
+
+Upstream: this works around no bug, but two things Sphinx does not offer (neither in the
+math and numfig options of Sphinx 7.4.7, the version Jupyter Book 1.x runs, nor in 8.2): a
+display equation's number is always a counter (``math_numfig`` and ``math_number_all``
+change only how it counts; a label is never the number shown), and ``numfig`` numbers
+figures together with tables and code blocks, with no switch for figures alone. There is no upstream fix to wait
+for; the test ``tests/book/test_equation_numbers.py`` checks the built pages, so an upgrade
+that breaks this shows there.
 """
 
 import re
