@@ -8,6 +8,7 @@ when the right number is given in the wrong unit.
 """
 
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -527,9 +528,9 @@ def test_list_exercises_and_print_exercise():
     assert "check(" in text and "`" not in text and "*" not in text
 
 
+@pytest.mark.skipif(sys.platform == "emscripten", reason="no subprocesses under Pyodide")
 def test_import_rocketlib_gives_the_exercises_lazily():
     import subprocess
-    import sys
 
     code = ("import sys, rocketlib; assert 'rocketlib.exercises' not in sys.modules; "
             "print(len(rocketlib.exercises.EXERCISES))")
