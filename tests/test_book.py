@@ -1,0 +1,63 @@
+"""rocketlib.book: the book's helpers (gluing, printed-against-ours tables)."""
+
+import numpy as np
+import pytest
+
+from rocketlib import book, tables
+from rocketlib.examples import EXAMPLE_13_5, Printed
+
+
+@pytest.fixture
+def glued(monkeypatch):
+    """What glue_numbers hands to myst-nb's glue, recorded instead of displayed."""
+    import myst_nb
+
+    calls = []
+    monkeypatch.setattr(myst_nb, "glue", lambda name, value, display: calls.append(
+        (name, value, display)))
+    return calls
+
+
+def test_glue_numbers_glues_each_value_rounded_and_hidden(glued):
+    out = book.glue_numbers(v_bo_kms=5.7367123456789, n=np.float64(7.0), h=np.array(1.5))
+    assert glued == [("v_bo_kms", 5.736712346, False), ("n", 7.0, False), ("h", 1.5, False)]
+    assert out == {"v_bo_kms": 5.736712346, "n": 7.0, "h": 1.5}
+    assert all(type(v) is float for _, v, _ in glued)
+
+
+@pytest.mark.parametrize("bad", ["5.7", [1.0, 2.0], True, None])
+def test_glue_numbers_rejects_anything_but_one_number_and_glues_nothing(glued, bad):
+    with pytest.raises(ValueError, match="x must be a real number"):
+        book.glue_numbers(ok=1.0, x=bad)
+    assert glued == []
+
+
+def test_glue_numbers_needs_a_value():
+    with pytest.raises(ValueError, match="at least one"):
+        book.glue_numbers()
+
+
+def test_printed_vs_ours_takes_printed_values_with_their_last_digit():
+    # Example 13.5: m_p)1 = 107,370 kg printed to the ten (5 significant figures)
+    printed = EXAMPLE_13_5.printed["propellant mass 1 [kg]"]
+    assert (printed.value, printed.resolution) == (107_370.0, 10)
+    t = book.printed_vs_ours([("m_p1 [kg]", printed, 107_374.0, ",.0f"),
+                              ("m_p1 [kg]", printed, 107_376.0, ",.0f")])
+    assert [row[3] for row in t.rows] == ["agrees", "off by +6"]
+    assert t.rows[0][1] == "107,370"
+
+
+def test_printed_text_must_be_a_number():
+    assert str(Printed("0.4668")) == "0.4668" and float(Printed("0.4668")) == 0.4668
+    with pytest.raises(ValueError):
+        Printed("about 5")
+
+
+def test_old_locations_still_work():
+    assert tables.printed_vs_ours is book.printed_vs_ours
+    assert tables.rounded is book.rounded
+    from rocketlib.exercises import glue_exercises
+
+    assert callable(glue_exercises)
+    with pytest.raises(AttributeError):
+        tables.glue_numbers  # noqa: B018
