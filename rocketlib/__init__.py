@@ -1,7 +1,16 @@
 """rocketlib: the physics of Chapter 13 (rocket vehicle dynamics) as a small library.
 
-Every public name can be imported from the package itself. Units are SI in and
-out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
+Every public name of the physics can be imported from the package itself. Units are SI
+in and out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
+A function with three or more physical inputs takes them as keywords after the first,
+e.g. ``delta_v(isp, m0=..., mf=...)``. Numbers may be Python or numpy numbers (0-d arrays
+too), never text; the element-wise functions (``delta_v``, ``propellant_fraction``, the
+thrust functions, ``mass_ratio``) also take arrays.
+
+Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets) and
+``rocketlib.exercises`` (the exercises and ``check``), both loaded on first use after
+``import rocketlib``; ``rocketlib.figures``, ``rocketlib.widgets`` and ``rocketlib.book``
+(the book's helpers), which the physics never imports.
 """
 
 from rocketlib._validation import InfeasibleDesignError
