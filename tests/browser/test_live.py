@@ -157,3 +157,38 @@ def test_live_figure(browser, server, number):
         "python_redraw_ms_last": int(box.get_attribute("data-live-last-ms")),
     }
     TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
+
+
+@pytest.mark.skipif(not (HTML / "_lite" / "notebooks" / "index.html").exists(),
+                    reason="JupyterLite was not built")
+def test_exercises_notebook_runs_in_jupyterlite(browser, server):
+    """An exercises page's launcher opens its notebook in JupyterLite; Run All checks answers."""
+    browser.get_log("performance")
+    PrefixHandler.requests.clear()
+    browser.get(server + "book/exercises_13_3.html")
+    link = browser.find_element(By.CSS_SELECTOR, "[data-live-notebook]")
+    assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
+    started = time.perf_counter()
+    browser.get(link.get_attribute("href"))
+    # Run -> Run All Cells, as a reader would; the cells wait for the kernel to start.
+    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
+    menu = WebDriverWait(browser, 30).until(lambda d: [
+        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-MenuBar-item") if e.text == "Run"])
+    menu[0].click()
+    item = WebDriverWait(browser, 10).until(lambda d: [
+        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-Menu-item")
+        if e.text.startswith("Run All Cells")])
+    item[0].click()
+    outputs = ".jp-OutputArea-output"
+    WebDriverWait(browser, 240, poll_frequency=0.5).until(
+        lambda d: any(w in e.text for e in d.find_elements(By.CSS_SELECTOR, outputs)
+                      for w in ("Correct", "Error", "Traceback")))
+    text = "\n".join(e.text for e in browser.find_elements(By.CSS_SELECTOR, outputs))
+    assert "Correct" in text, text[-2000:]
+    assert "Traceback" not in text and "ModuleNotFoundError" not in text, text[-2000:]
+    urls = _requested_urls(browser)
+    assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
+    assert all(p.startswith(PREFIX) for p in PrefixHandler.requests)
+    timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
+    timings["jupyterlite_run_all_to_verdict_s"] = round(time.perf_counter() - started, 1)
+    TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")

@@ -10,6 +10,12 @@
   packages the explorers import, rocketlib's wheel) into ``_static/live/``.
 * Nothing of the runtime is requested before a click: pages only carry the small
   ``live.js`` and ``live.css``.
+* On every notebook page it puts a ``data-live-notebook`` link that opens the page's
+  reader notebook in JupyterLite (``lite.py``, built into ``_lite/``), where Run All
+  works in the browser and ``rocketlib.exercises.check()`` answers.
+* It writes the reader notebooks (``notebooks.py``: no raw MyST, glued numbers as
+  values; no solutions in the student edition) beside the HTML, in
+  ``<outdir>/../notebooks/``, and makes the pages' download buttons serve them.
 
 Where the runtime cannot be fetched or verified (no registry, a hash mismatch), the
 book builds without the live parts and says so; no button is inserted.
@@ -18,6 +24,7 @@ Set ``LIVE_BOOK=0`` to build without them on purpose.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 from pathlib import Path
@@ -25,7 +32,7 @@ from pathlib import Path
 from docutils import nodes
 from sphinx.util import logging
 
-from . import runtime
+from . import lite, notebooks, runtime
 
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
@@ -41,7 +48,7 @@ ASSETS = ("live.js", "live.css", "worker.js", "host.py")
 
 def _init(app):
     app.live_pages = set()
-    app.live_ok = False
+    app.live_ok = app.lite_ok = False
     if os.environ.get("LIVE_BOOK", "1") == "0" or app.builder.format != "html":
         return
     try:
@@ -51,6 +58,11 @@ def _init(app):
                     "the static book is built without live figures", color="red")
         return
     app.live_ok = True
+    app.lite_ok = all(importlib.util.find_spec(m) for m in
+                      ("jupyterlite_core", "jupyterlite_pyodide_kernel"))
+    if not app.lite_ok:
+        logger.info("live book: LEFT OUT: JupyterLite (jupyterlite-core and "
+                    "jupyterlite-pyodide-kernel are not installed)", color="red")
 
 
 def _button(number, explorer, figure_id):
@@ -63,9 +75,28 @@ def _button(number, explorer, figure_id):
     )
 
 
+def _launcher(docname):
+    name = docname.rsplit("/", 1)[-1] + ".ipynb"
+    root = "../" * docname.count("/")
+    return (
+        f'<div class="live-notebook" hidden><a data-live-notebook="{name}" '
+        f'href="{root}_lite/notebooks/index.html?path={name}">'
+        "Open this page as a notebook that runs in your browser</a> "
+        "(JupyterLite: Python in this browser, nothing to install; Run All, then try the "
+        "exercises' <code>check()</code>). Your edits are kept in this browser's storage for "
+        "this site, not on a server: File → Download saves a copy."
+        '<p class="live-status" role="status" aria-live="polite"></p></div>'
+    )
+
+
 def _insert(app, doctree, docname):
     if not app.live_ok:
         return
+    if app.lite_ok and str(app.env.doc2path(docname)).endswith(".ipynb"):
+        section = next(iter(doctree.findall(nodes.section)), None)
+        if section is not None and isinstance(section[0], nodes.title):
+            section.insert(1, nodes.raw("", _launcher(docname), format="html"))
+            app.live_pages.add(docname)
     for figure in list(doctree.findall(nodes.figure)):
         found = [i for i in figure["ids"] if i in FIGURES]
         if not found:
@@ -84,16 +115,44 @@ def _page(app, pagename, templatename, context, doctree):
         app.add_css_file("live/live.css")
 
 
+def _reader_notebooks(app):
+    """Reader notebooks of every notebook page, and the download buttons pointed at them."""
+    env = app.env
+    docs = [d for d in env.found_docs if str(env.doc2path(d)).endswith(".ipynb")]
+    titles = {d.rsplit("/", 1)[-1]: env.titles[d].astext() for d in docs if d in env.titles}
+    outdir = Path(app.outdir)
+    written = notebooks.write_reader_notebooks(
+        outdir.parent / "jupyter_execute", docs, outdir.parent / "notebooks",
+        student=bool(getattr(app.config, "hide_solutions", False)), titles=titles)
+    for doc in docs:
+        source = outdir / "_sources" / f"{doc}.ipynb"
+        reader = outdir.parent / "notebooks" / f"{doc.rsplit('/', 1)[-1]}.ipynb"
+        if source.exists() and reader.exists():
+            shutil.copy2(reader, source)
+    return written
+
+
 def _finish(app, exception):
-    if exception is not None or not app.live_ok:
+    if exception is not None or app.builder.format != "html":
+        return
+    written = _reader_notebooks(app)
+    where = Path(app.outdir).parent / "notebooks"
+    logger.info(f"live book: {len(written)} reader notebooks in {where}")
+    if not app.live_ok:
         return
     dest = Path(app.outdir) / "_static" / "live"
     manifest = runtime.assemble(dest)
     for name in ASSETS:
         shutil.copy2(HERE / name, dest / name)
     logger.info(f"live book: Pyodide {manifest['pyodide']}, {len(manifest['packages'])} packages, "
-                f"{manifest['bytes'] / 1e6:.1f} MB in {dest}, live figures on "
+                f"{manifest['bytes'] / 1e6:.1f} MB in {dest}, live parts on "
                 f"{len(app.live_pages)} page(s)")
+    if app.lite_ok:
+        wheels = manifest["wheels"] + manifest["lite_wheels"]
+        target = lite.build_lite(Path(app.outdir), written, dest, wheels)
+        size = sum(p.stat().st_size for p in target.rglob("*") if p.is_file())
+        logger.info(f"live book: JupyterLite with {len(written)} notebooks, {size / 1e6:.1f} MB, "
+                    f"in {target}")
 
 
 def setup(app):

@@ -200,12 +200,17 @@ def _fetch_wheels(section: str) -> None:
         _check(out / wheel, digest, wheel)
 
 
+def _shipped(packages: dict) -> list[str]:
+    """The closure of the explorers' and JupyterLite's Pyodide packages."""
+    book = PINS["book"]
+    return closure(book["pyodide_packages"] + book["lite_pyodide_packages"], packages)
+
+
 def fetch(tests: bool = False) -> None:
     _fetch_core()
-    packages = lock()["packages"]
-    names = closure(PINS["book"]["pyodide_packages"], packages)
-    _fetch_packages(names)
+    _fetch_packages(_shipped(lock()["packages"]))
     _fetch_wheels("book")
+    _fetch_wheels("lite")
     if tests:
         _fetch_wheels("tests")
 
@@ -253,6 +258,7 @@ def assemble(dest: Path, tests: bool = False) -> dict:
     fetch(tests=tests)
     official = lock()
     names = closure(PINS["book"]["pyodide_packages"], official["packages"])
+    shipped = _shipped(official["packages"])
     pyodide_dir, wheel_dir = dest / "pyodide", dest / "wheels"
     for d in (pyodide_dir, wheel_dir):
         shutil.rmtree(d, ignore_errors=True)
@@ -260,20 +266,22 @@ def assemble(dest: Path, tests: bool = False) -> dict:
     for name in PINS["pyodide"]["files"]:
         if name != "pyodide-lock.json":
             shutil.copy2(CACHE / "core" / name, pyodide_dir / name)
-    for key in names:
+    for key in shipped:
         shutil.copy2(CACHE / "packages" / official["packages"][key]["file_name"], pyodide_dir)
     # The shipped lock lists just what is shipped, so a missing package fails at once.
-    trimmed = dict(official, packages={k: official["packages"][k] for k in names})
+    trimmed = dict(official, packages={k: official["packages"][k] for k in shipped})
     (pyodide_dir / "pyodide-lock.json").write_text(json.dumps(trimmed, indent=1) + "\n")
     wheels = [w for w, _ in PINS["book"]["wheels"]] + (
         [w for w, _ in PINS["tests"]["wheels"]] if tests else [])
-    for wheel in wheels:
+    lite_wheels = [w for w, _ in PINS["lite"]["wheels"]]
+    for wheel in wheels + lite_wheels:
         shutil.copy2(CACHE / "wheels" / wheel, wheel_dir / wheel)
     rocketlib = _rocketlib_wheel(wheel_dir)
     manifest = {
         "pyodide": PINS["pyodide"]["version"],
         "packages": names,
         "wheels": wheels + [rocketlib.name],
+        "lite_wheels": lite_wheels,
     }
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["fontcache"] = _font_cache(dest, official)

@@ -199,9 +199,11 @@ class Exercise:
 def glue_exercises(section):
     """Glue the title, question and self-check text of a section's exercises for its page.
 
-    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
+    For the book's exercise pages: the names are ``"<id>-title"``,
     ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
-    that :func:`check` grades against.
+    that :func:`check` grades against. Outside the book's build (plain Jupyter,
+    JupyterLite, where myst-nb is absent) nothing is glued: the reader notebooks
+    already carry the text.
 
     Parameters
     ----------
@@ -213,13 +215,16 @@ def glue_exercises(section):
     tuple of str
         The ids glued, in registry order.
     """
-    from IPython.display import Markdown
-    from myst_nb import glue
-
     ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
     if not ids:
         sections = sorted({ex.section for ex in EXERCISES.values()})
         raise ValueError(f"section must be one of {sections}, got {section!r}")
+    try:
+        from myst_nb import glue
+    except ImportError:
+        return ids
+    from IPython.display import Markdown
+
     for exercise_id in ids:
         ex = EXERCISES[exercise_id]
         for kind, text in (("title", ex.title), ("question", ex.question),
