@@ -65,6 +65,16 @@ def _init(app):
                     "jupyterlite-pyodide-kernel are not installed)", color="red")
 
 
+def _outdated(app, env, added, changed, removed):
+    """Rewrite every page when the live parts come or go, so that no page keeps a dead button."""
+    state = (app.live_ok, app.lite_ok)
+    if getattr(env, "live_state", state) == state:
+        env.live_state = state
+        return []
+    env.live_state = state
+    return list(env.found_docs)
+
+
 def _button(number, explorer, figure_id):
     return (
         f'<div class="live-figure">'
@@ -157,6 +167,7 @@ def _finish(app, exception):
 
 def setup(app):
     app.connect("builder-inited", _init)
+    app.connect("env-get-outdated", _outdated)
     app.connect("doctree-resolved", _insert)
     app.connect("html-page-context", _page)
     app.connect("build-finished", _finish)

@@ -216,10 +216,17 @@ def fetch(tests: bool = False) -> None:
 
 
 def _rocketlib_wheel(dest: Path) -> Path:
+    """rocketlib's wheel, built from a copy of the working tree (which it leaves untouched)."""
     with tempfile.TemporaryDirectory() as tmp:
+        source = Path(tmp) / "src"
+        source.mkdir()
+        for name in ("pyproject.toml", "README.md"):
+            shutil.copy2(ROOT / name, source / name)
+        shutil.copytree(ROOT / "rocketlib", source / "rocketlib",
+                        ignore=shutil.ignore_patterns("__pycache__"))
         done = subprocess.run(
             [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
-             "-w", tmp, str(ROOT)], capture_output=True, text=True,
+             "-w", tmp, str(source)], capture_output=True, text=True,
         )
         if done.returncode:
             raise RuntimeError(f"building rocketlib's wheel failed:\n{done.stderr[-2000:]}")

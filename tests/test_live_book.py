@@ -1,0 +1,146 @@
+"""The live book's build side (book/_ext/live): supply chain, reader notebooks, fallback.
+
+The supply-chain tests use the verified cache that `make book` fills (.cache/live) and are
+skipped without it; they tamper with copies in a temporary folder, never with the cache.
+"""
+
+import hashlib
+import json
+import shutil
+import sys
+import zipfile
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+pytest.importorskip("sphinx")  # the extension is build-time code (not in Pyodide)
+pytest.importorskip("nbformat")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+
+import live  # noqa: E402
+from live import notebooks, runtime  # noqa: E402
+
+CACHE = runtime.CACHE
+LOCK = CACHE / "core" / "pyodide-lock.json"
+needs_cache = pytest.mark.skipif(not LOCK.exists(), reason="no verified cache: run `make book`")
+
+
+@needs_cache
+def test_closure_follows_the_official_lock():
+    packages = json.loads(LOCK.read_text())["packages"]
+    names = runtime.closure(["matplotlib"], packages)
+    # matplotlib 3.8.4's dependencies as Pyodide 0.27.7 records them
+    assert {"matplotlib", "numpy", "pillow", "kiwisolver", "contourpy", "fonttools",
+            "pyparsing", "python-dateutil", "six", "cycler", "packaging"} <= set(names)
+    assert "scipy" not in names and "pandas" not in names
+    with pytest.raises(runtime.VerificationError, match="not a package of Pyodide"):
+        runtime.closure(["no-such-package"], packages)
+
+
+@needs_cache
+def test_a_tampered_lock_is_refused(tmp_path, monkeypatch):
+    (tmp_path / "core").mkdir()
+    data = bytearray(LOCK.read_bytes())
+    data[-10] ^= 1
+    (tmp_path / "core" / "pyodide-lock.json").write_bytes(bytes(data))
+    monkeypatch.setattr(runtime, "CACHE", tmp_path)
+    with pytest.raises(runtime.VerificationError, match="pyodide-lock.json"):
+        runtime.lock()
+
+
+@needs_cache
+def test_a_carrier_file_that_differs_from_the_lock_is_refused(tmp_path, monkeypatch):
+    (tmp_path / "core").mkdir()
+    shutil.copy2(LOCK, tmp_path / "core" / "pyodide-lock.json")
+    packages = json.loads(LOCK.read_text())["packages"]
+    carrier = tmp_path / "carrier" / "fake-1.0-py3-none-any.whl"
+    carrier.parent.mkdir()
+    prefix = runtime.PINS["carrier"]["prefix"]
+    with zipfile.ZipFile(carrier, "w") as z:
+        z.writestr(prefix + packages["six"]["file_name"], b"not the wheel the lock names")
+    pins = json.loads(json.dumps(runtime.PINS))
+    pins["carrier"]["sha256"] = hashlib.sha256(carrier.read_bytes()).hexdigest()
+    monkeypatch.setattr(runtime, "CACHE", tmp_path)
+    monkeypatch.setattr(runtime, "PINS", pins)
+    monkeypatch.delenv("PYODIDE_DIST", raising=False)
+    with pytest.raises(runtime.VerificationError, match="sha256 differs"):
+        runtime._fetch_packages(["six"])
+    assert not (tmp_path / "packages" / packages["six"]["file_name"]).exists()
+
+
+def _nb(*cells):
+    return {"cells": list(cells), "metadata": {"kernelspec": {"name": "python3",
+            "display_name": "Python 3", "language": "python"}}, "nbformat": 4,
+            "nbformat_minor": 5}
+
+
+def _md(text, i):
+    return {"cell_type": "markdown", "id": f"m{i}", "metadata": {}, "source": text}
+
+
+def _code(text, i):
+    return {"cell_type": "code", "id": f"c{i}", "metadata": {}, "execution_count": 1,
+            "outputs": [], "source": text}
+
+
+GLUE = {"v_bo": {"data": {"text/plain": "5102.3456"}},
+        "question": {"data": {"text/markdown": "How fast **at burnout**?"}}}
+
+
+def test_reader_notebook_has_values_and_plain_markdown():
+    nb = notebooks.reader_notebook(_nb(
+        _md("(sec-x)=\n# Title\n\nIt burns out at {glue:text}`v_bo:.1f` m/s, Eq. {eq}`13.26`"
+            " and Eq. {eq}`ex13.1-i`.\n\n$$ n = m_0/m_f $$ (13.24)\n", 0),
+        _md(":::{exercise} E1: speed\n:label: e1\n"
+            "```{glue:md} question\n:format: myst\n```\n:::", 1),
+    ), GLUE)
+    first, second = (c["source"] for c in nb["cells"])
+    assert "5102.3 m/s" in first and "(13.26)" in first and "(i)" in first
+    assert "\\tag{13.24}" in first and "(sec-x)=" not in first
+    assert second.startswith("> **Exercise E1: speed**")
+    assert "How fast **at burnout**?" in second and ":label:" not in second
+    assert "{" not in first.replace("\\tag{13.24}", "") and "```" not in second
+
+
+def test_student_notebook_drops_gated_and_plain_solutions():
+    source = _nb(
+        _md(":::{exercise} E1\nQuestion.\n:::", 0),
+        _code("check('E1', 1.0)", 1),
+        _md("```{solution-start} E1\n:class: dropdown\n```\nThe answer is 42.", 2),
+        _code("answer = 42", 3),
+        _md("```{solution-end}\n```\nAfter the solution.", 4),
+        _md("::::{solution} E2\nSecret.\n::::\nKept.", 5),
+    )
+    full = notebooks.reader_notebook(source, {})
+    student = notebooks.reader_notebook(source, {}, student=True)
+    full_text = json.dumps(full)
+    student_text = json.dumps(student)
+    assert "The answer is 42" in full_text and "answer = 42" in full_text
+    assert "42" not in student_text and "Secret" not in student_text
+    assert "check('E1', 1.0)" in student_text and "After the solution." in student_text
+    assert "Kept." in student_text
+
+
+def _app(live_ok_fetch):
+    def fetch():
+        if not live_ok_fetch:
+            raise ConnectionError("registry unreachable")
+
+    return SimpleNamespace(builder=SimpleNamespace(format="html"), fetch=fetch)
+
+
+def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):
+    from docutils import nodes
+    from docutils.frontend import get_default_settings
+    from docutils.parsers.rst import Parser
+    from docutils.utils import new_document
+
+    app = _app(live_ok_fetch=False)
+    monkeypatch.setattr(runtime, "fetch", app.fetch)
+    live._init(app)
+    assert app.live_ok is False
+    doc = new_document("x", get_default_settings(Parser))
+    doc += nodes.figure("", ids=["fig-13-3"])
+    live._insert(app, doc, "book/x")
+    assert not list(doc.findall(nodes.raw)) and not app.live_pages
