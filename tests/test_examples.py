@@ -47,11 +47,12 @@ def test_example_13_2():
     })
 
 
-def test_example_13_3_both_vehicles():
+def test_example_13_3_both_vehicles(example_13_3_vehicle, example_13_3_program_vehicle):
     text, program = ex.EXAMPLE_13_3, ex.EXAMPLE_13_3_PROGRAM
-    assert text.thrust == 933.913e3 and ex.EXAMPLE_13_2.thrust == 933.91e3  # both as printed
-    assert program.m0 == pytest.approx(68_000.08, abs=0.005)
-    assert program.diameter == pytest.approx(4.99999, abs=5e-6)
+    assert example_13_3_vehicle["thrust"] == 933.913e3  # Example 13.3's text ...
+    assert ex.EXAMPLE_13_2.thrust == 933.91e3  # ... and Example 13.2's, both as printed
+    assert example_13_3_program_vehicle["m0"] == pytest.approx(68_000.08, abs=0.005)
+    assert example_13_3_program_vehicle["diameter"] == pytest.approx(4.99999, abs=5e-6)
     assert program.thrust_to_weight == pytest.approx(1.4, rel=1e-15)
     assert text.gravity_turn_inputs(pitchover_angle_deg=89.8)["pitchover_angle_deg"] == 89.8
     assert "pitchover_angle_deg" not in text.vehicle_inputs()

@@ -208,16 +208,16 @@ def _p13_2_payload_by_hand(dv):
     return 0.5 * (low + high)
 
 
-def test_problem_13_2_payload():
+def test_problem_13_2_payload(problem_13_2):
     # Printed answer: 114,000 kg. Ours: 110,773 kg, 2.8 % less. The delta-v is
     # sqrt(398,600/6678) = 7.7258 km/s, less 0.4087 km/s of rotation at latitude 28.5 deg, plus
     # 2 km/s of losses: 9.3171 km/s; 114,000 kg would need 9.2311 km/s, 86 m/s less, which is more
     # than any rotation boost at latitude 28.5 deg can give (the equatorial 0.4651 km/s gives
     # 112,878 kg). Parallel burning of both stages from liftoff gives less, not more (field-free,
     # the core then carries the booster casings while it burns). See the next test.
-    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
+    dv = launch_delta_v(**problem_13_2.launch_delta_v_inputs())
     assert dv / 1e3 == pytest.approx(9.3171, abs=5e-5)
-    payload = payload_for_delta_v(dv, P13_2_STAGES)
+    payload = payload_for_delta_v(dv, problem_13_2.stages)
     assert payload == pytest.approx(_p13_2_payload_by_hand(dv), rel=1e-9)
     assert payload == pytest.approx(110_773, abs=1)
     assert payload / 114_000 - 1 == pytest.approx(-0.028, abs=0.001)

@@ -208,11 +208,13 @@ def test_restricted_result_is_frozen_and_summarises():
 # Section 13.6: optimal staging
 # ---------------------------------------------------------------------------------------
 
+# Example 13.7's inputs: the tests of the example take the conftest fixture example_13_7;
+# module-level uses (parametrised and property tests) take this copy.
 EX_13_7 = EXAMPLE_13_7.optimal_staging_inputs()
 
 
-def test_example_13_7_eta_and_mass_ratios():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_eta_and_mass_ratios(example_13_7):
+    r = optimal_staging(**example_13_7)
     assert isinstance(r, OptimalStagingResult)
     # Example 13.7: eta = 0.4668, printed with the chapter's c in km/s, so in s/km
     assert r.eta * KM == printed("0.4668")
@@ -225,8 +227,8 @@ def test_example_13_7_eta_and_mass_ratios():
     assert r.n_stages == 3
 
 
-def test_example_13_7_masses():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_masses(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7, Eq. (13.88): m1 = 165,700, m2 = 18,070, m3 = 2477 kg (4 figures)
     assert r.step_masses[0] == printed("165,700", sig=4)
     assert r.step_masses[1] == printed("18,070", sig=4)
@@ -245,8 +247,8 @@ def test_example_13_7_masses():
     assert r.initial_masses[0] == pytest.approx(r.total_mass, rel=1e-14)
 
 
-def test_example_13_7_payload_ratios_and_fraction():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_payload_ratios_and_fraction(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7: lambda_1 = 0.1542, lambda_2 = 0.4139, lambda_3 = 2.018
     assert r.payload_ratios[0] == printed("0.1542")
     assert r.payload_ratios[1] == printed("0.4139")
@@ -257,8 +259,8 @@ def test_example_13_7_payload_ratios_and_fraction():
     assert r.payload_fraction == pytest.approx(0.0262, abs=1e-4)
 
 
-def test_example_13_7_second_order_check():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_second_order_check(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7, Eq. (13.93): 0.4541, 0.3761, 0.2721. The chapter used eta in s/km and c in
     # km/s; eta * c is dimensionless, so the values are the same in SI.
     assert r.second_order[0] == printed("0.4541")
@@ -266,16 +268,16 @@ def test_example_13_7_second_order_check():
     assert r.second_order[2] == printed("0.2721")
     assert np.all(r.second_order > 0)
     # With Eq. (13.87) the left side of Eq. (13.93) simplifies to 1 - 1/(c_i eta)
-    c = np.array(EX_13_7["isp"]) * G0
+    c = np.array(example_13_7["isp"]) * G0
     assert r.second_order == pytest.approx(1 - 1 / (c * r.eta), rel=1e-12)
 
 
-def test_example_13_7_against_direct_minimisation_over_step_masses():
+def test_example_13_7_against_direct_minimisation_over_step_masses(example_13_7):
     # Independent method: minimise m1 + m2 + m3 directly over the step masses, with the
     # burnout speed (Eqs. 13.73-13.74 and 13.80 for three stages) as an equality constraint.
-    c = np.array(EX_13_7["isp"]) * G0
-    eps = np.array(EX_13_7["structural_ratio"])
-    m_pl = EX_13_7["payload_mass"]
+    c = np.array(example_13_7["isp"]) * G0
+    eps = np.array(example_13_7["structural_ratio"])
+    m_pl = example_13_7["payload_mass"]
     scale = 1e5  # optimise in units of 100 t, for good conditioning
 
     def speed(x):
@@ -293,7 +295,7 @@ def test_example_13_7_against_direct_minimisation_over_step_masses():
         options={"ftol": 1e-14, "maxiter": 500},
     )
     assert solution.success
-    r = optimal_staging(**EX_13_7)
+    r = optimal_staging(**example_13_7)
     assert r.step_masses == pytest.approx(solution.x * scale, rel=1e-5)
     assert r.total_mass == pytest.approx(solution.x.sum() * scale + m_pl, rel=1e-8)
 
