@@ -69,7 +69,7 @@ def density(altitude, *, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     return float(rho) if rho.ndim == 0 else rho
 
 
-def speed_of_sound(altitude, geopotential=False):
+def speed_of_sound(altitude, *, geopotential=False):
     """Speed of sound of the standard atmosphere, held constant outside its range.
 
     Parameters
@@ -114,7 +114,7 @@ def pressure(altitude):
     return float(p) if p.ndim == 0 else p
 
 
-def mach_number(speed, altitude, geopotential=False):
+def mach_number(speed, altitude, *, geopotential=False):
     """Mach number v / a with a from :func:`speed_of_sound`.
 
     Parameters
@@ -132,5 +132,5 @@ def mach_number(speed, altitude, geopotential=False):
         Mach number [-].
     """
     v = _finite_array("speed", speed)
-    mach = v / speed_of_sound(altitude, geopotential)
+    mach = v / speed_of_sound(altitude, geopotential=geopotential)
     return float(mach) if np.ndim(mach) == 0 else mach

@@ -41,3 +41,27 @@ def test_every_module_is_accounted_for():
     modules = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__"}
     assert modules == set(PHYSICS) | {"book", "examples", "figures", "widgets"}
     assert (PACKAGE / "exercises" / "__init__.py").exists()
+
+
+# Public functions of three or more inputs that are not (yet) keyword-only after the first:
+# flight_path_angle_rate lives in trajectory.py, whose internals another change owns;
+# rkf45 takes an integrator's arguments, not physical inputs.
+NOT_YET_KEYWORD_ONLY = {"flight_path_angle_rate", "rkf45"}
+
+
+def test_three_or_more_inputs_are_keyword_only_after_the_first():
+    import inspect
+
+    for name in rocketlib.__all__:
+        obj = getattr(rocketlib, name)
+        if not inspect.isfunction(obj) or name in NOT_YET_KEYWORD_ONLY:
+            continue
+        params = [p for p in inspect.signature(obj).parameters.values()
+                  if p.kind not in (p.VAR_KEYWORD, p.VAR_POSITIONAL)]
+        # a switch is no physical input, and is keyword-only wherever it is
+        switches = [p for p in params if isinstance(p.default, bool)]
+        assert all(p.kind is p.KEYWORD_ONLY for p in switches), name
+        params = [p for p in params if p not in switches]
+        if len(params) >= 3:
+            assert all(p.kind is p.KEYWORD_ONLY for p in params[1:]), (
+                f"{name}{inspect.signature(obj)}")
