@@ -34,40 +34,58 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import (
     InfeasibleDesignError,
+    broadcast,
     frozen_array,
+    nonnegative_values,
+    positive_values,
     require_greater,
     require_less,
     require_nonnegative,
     require_positive,
+    scalar_or_array,
 )
 from rocketlib.constants import G0
 from rocketlib.thrust import exhaust_velocity
 
 
-def delta_v(isp, m0, mf):
+def delta_v(isp, *, m0, mf):
     """Speed gained in field-free space, the rocket equation, Eq. (13.28).
 
     ``dv = Isp g0 ln(m0 / mf)`` (no drag or gravity loss).
 
     Parameters
     ----------
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
-    m0 : float
+    m0 : float or array_like
         Mass at the start of the burn, > 0 [kg].
-    mf : float
+    mf : float or array_like
         Mass at the end of the burn, 0 < mf < m0 [kg].
 
     Returns
     -------
-    float
-        The velocity increment [m/s].
+    float or numpy.ndarray
+        The velocity increment [m/s]; an array (the inputs broadcast together)
+        if any input is one.
+
+    Examples
+    --------
+    Example 13.4(a): a single stage of Isp 350 s burning from 200 t down to 38.5 t:
+
+    >>> round(delta_v(350, m0=200_000, mf=38_500))
+    5657
+    >>> delta_v(390, m0=68_000, mf=[34_000, 9_714.3]).round(1)
+    array([2651.9, 7444.9])
     """
-    isp = require_positive("isp", isp)
-    m0 = require_positive("m0", m0)
-    mf = require_positive("mf", mf)
-    require_less("mf", mf, m0, f"m0 = {m0}")
-    return exhaust_velocity(isp) * math.log(m0 / mf)
+    isp = positive_values("isp", isp)
+    m0 = positive_values("m0", m0)
+    mf = positive_values("mf", mf)
+    broadcast(isp=isp, m0=m0, mf=mf)
+    if np.ndim(m0) == 0 and np.ndim(mf) == 0:
+        require_less("mf", mf, m0, f"m0 = {m0}")
+    elif not np.all(np.less(mf, m0)):
+        raise ValueError(f"mf must be < m0 everywhere, got mf = {mf!r} and m0 = {m0!r}")
+    return scalar_or_array(isp * G0 * np.log(np.divide(m0, mf)))
 
 
 def propellant_fraction(delta_v, isp):
@@ -78,22 +96,31 @@ def propellant_fraction(delta_v, isp):
 
     Parameters
     ----------
-    delta_v : float
+    delta_v : float or array_like
         Velocity increment, >= 0 [m/s].
-    isp : float
+    isp : float or array_like
         Specific impulse, > 0 [s].
 
     Returns
     -------
-    float
-        Propellant mass over the initial mass, in [0, 1) [-].
+    float or numpy.ndarray
+        Propellant mass over the initial mass, in [0, 1) [-]; an array if
+        either input is one.
+
+    Examples
+    --------
+    Example 13.4(a) burns 161.5 t of its 200 t for 5.657 km/s at Isp 350 s:
+
+    >>> round(propellant_fraction(5657, 350), 4)
+    0.8075
     """
-    delta_v = require_nonnegative("delta_v", delta_v)
-    isp = require_positive("isp", isp)
-    return -math.expm1(-delta_v / exhaust_velocity(isp))
+    delta_v = nonnegative_values("delta_v", delta_v)
+    isp = positive_values("isp", isp)
+    broadcast(delta_v=delta_v, isp=isp)
+    return scalar_or_array(-np.expm1(-np.divide(delta_v, isp * G0)))
 
 
-def burn_time(isp, mass_ratio, thrust_to_weight):
+def burn_time(isp, *, mass_ratio, thrust_to_weight):
     """Duration of a constant-thrust burn, Eq. (13.25).
 
     ``dt = (n - 1)/n * Isp / (T/(m0 g0))``.
@@ -111,6 +138,13 @@ def burn_time(isp, mass_ratio, thrust_to_weight):
     -------
     float
         Burn time [s].
+
+    Examples
+    --------
+    Example 13.3's burn time (n = 7, Isp 390 s, T/W = 1.4):
+
+    >>> round(burn_time(390, mass_ratio=7, thrust_to_weight=1.4), 3)
+    238.776
     """
     isp = require_positive("isp", isp)
     n = require_greater("mass_ratio", mass_ratio, 1)
@@ -198,7 +232,7 @@ class SoundingRocketResult:
         )
 
 
-def sounding_rocket(m0, mf, mdot, isp):
+def sounding_rocket(m0, *, mf, mdot, isp):
     """Burnout and apogee of a vertical sounding rocket, Example 13.1.
 
     There is no drag, gravity keeps its sea-level value g0 at every height, and
@@ -229,6 +263,15 @@ def sounding_rocket(m0, mf, mdot, isp):
     ------
     ValueError
         For invalid input, including a thrust too small to lift off.
+
+    Examples
+    --------
+    Example 13.2 (68 t, n = 7, Isp 390 s, 933.91 kN):
+
+    >>> from rocketlib.examples import EXAMPLE_13_2
+    >>> r = sounding_rocket(**EXAMPLE_13_2.sounding_rocket_inputs())
+    >>> round(r.burnout_time, 1), round(r.burnout_speed), round(r.max_altitude / 1e3, 1)
+    (238.8, 5102, 1664.6)
     """
     m0 = require_positive("m0", m0)
     mf = require_positive("mf", mf)
@@ -350,7 +393,7 @@ def _ground_error(coasts, where):
     )
 
 
-def staged_sounding_rocket(stages, payload_mass, coast_times=()):
+def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
     """Vertical flight of a staged sounding rocket, drag-free under constant gravity.
 
     Stage 1 burns with the whole vehicle (all stages plus payload) and is dropped
@@ -484,7 +527,7 @@ class RoundTripResult:
     return_mass_ratio: float
 
 
-def round_trip_vehicle(delta_v_out, delta_v_back, isp, payload_mass, propellant_ratio):
+def round_trip_vehicle(delta_v_out, *, delta_v_back, isp, payload_mass, propellant_ratio):
     """Size a vehicle that delivers a payload and returns, Eq. (13.29) on each leg.
 
     The vehicle is fuelled for the whole trip at the start (cf. Problem 13.3, a
@@ -523,6 +566,15 @@ def round_trip_vehicle(delta_v_out, delta_v_back, isp, payload_mass, propellant_
         If ``propellant_ratio`` is at most ``n2 (n1 - 1) / (n2 - 1)``: with so
         little outbound propellant no vehicle, however heavy, takes the payload
         out and still has the propellant to come back.
+
+    Examples
+    --------
+    Problem 13.3's tug (4.22 km/s each way, 450 s, 3500 kg, four times the propellant out):
+
+    >>> r = round_trip_vehicle(4.22e3, delta_v_back=4.22e3, isp=450, payload_mass=3500,
+    ...                        propellant_ratio=4)
+    >>> round(r.empty_mass)
+    2502
     """
     dv_out = require_positive("delta_v_out", delta_v_out)
     dv_back = require_positive("delta_v_back", delta_v_back)

@@ -20,12 +20,14 @@ from rocketlib import (
     InfeasibleDesignError,
     OptimalStagingResult,
     RestrictedStagingResult,
+    burnout_speed_range,
     burnout_velocity_limit,
     mass_ratio,
     optimal_staging,
     restricted_staging,
     step_masses,
 )
+from rocketlib.examples import EXAMPLE_13_4, EXAMPLE_13_7, PROBLEM_13_4
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -64,7 +66,7 @@ def masses_from_mass_ratios(mass_ratios, structural_ratios, payload_mass):
 # Section 13.5: restricted staging
 # ---------------------------------------------------------------------------------------
 
-EX_13_4 = dict(isp=350, structural_ratio=0.15, payload_fraction=0.05, payload_mass=10_000)
+EX_13_4 = {k: v for k, v in EXAMPLE_13_4.restricted_staging_inputs().items() if k != "n_stages"}
 
 
 def test_mass_ratio_eq_13_38():
@@ -162,7 +164,7 @@ def test_restricted_initial_masses_eq_13_47_13_54():
 def test_burnout_velocity_limit_section_13_5():
     # Text after Eq. (13.61): Isp = 350 s, pi = 0.05, eps = 0.15 give v_bo)_inf = 8.743 km/s,
     # "which is only 10% greater than v_bo of a three-stage vehicle"
-    v_inf = burnout_velocity_limit(350, 0.15, 0.05)
+    v_inf = burnout_velocity_limit(350, structural_ratio=0.15, payload_fraction=0.05)
     assert v_inf == printed("8.743", scale=KM)
     three = restricted_staging(3, **EX_13_4)
     assert v_inf / three.burnout_velocity - 1 == printed("0.10")
@@ -177,7 +179,9 @@ def test_problem_13_4_restricted_three_stage():
     # 20,000 kg, payload 10,000 kg. Answer (a): n = 2.04, Delta v = 6.50 km/s.
     eps = 20_000 / (150_000 - 10_000)  # Eq. (13.34) over the whole vehicle
     pi_pl = 10_000 / 150_000  # Eq. (13.40)
-    r = restricted_staging(3, 310, eps, pi_pl, 10_000)
+    assert (PROBLEM_13_4.structural_ratio, PROBLEM_13_4.payload_fraction) == pytest.approx(
+        (eps, pi_pl), rel=1e-15)
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
     assert r.mass_ratio == printed("2.04")
     assert r.burnout_velocity == printed("6.50", scale=KM)
     # the problem's data come back out
@@ -204,16 +208,13 @@ def test_restricted_result_is_frozen_and_summarises():
 # Section 13.6: optimal staging
 # ---------------------------------------------------------------------------------------
 
-EX_13_7 = dict(
-    burnout_velocity=10e3,
-    isp=[400, 350, 300],
-    structural_ratio=[0.10, 0.15, 0.20],
-    payload_mass=5000,
-)
+# Example 13.7's inputs: the tests of the example take the conftest fixture example_13_7;
+# module-level uses (parametrised and property tests) take this copy.
+EX_13_7 = EXAMPLE_13_7.optimal_staging_inputs()
 
 
-def test_example_13_7_eta_and_mass_ratios():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_eta_and_mass_ratios(example_13_7):
+    r = optimal_staging(**example_13_7)
     assert isinstance(r, OptimalStagingResult)
     # Example 13.7: eta = 0.4668, printed with the chapter's c in km/s, so in s/km
     assert r.eta * KM == printed("0.4668")
@@ -226,8 +227,8 @@ def test_example_13_7_eta_and_mass_ratios():
     assert r.n_stages == 3
 
 
-def test_example_13_7_masses():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_masses(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7, Eq. (13.88): m1 = 165,700, m2 = 18,070, m3 = 2477 kg (4 figures)
     assert r.step_masses[0] == printed("165,700", sig=4)
     assert r.step_masses[1] == printed("18,070", sig=4)
@@ -246,8 +247,8 @@ def test_example_13_7_masses():
     assert r.initial_masses[0] == pytest.approx(r.total_mass, rel=1e-14)
 
 
-def test_example_13_7_payload_ratios_and_fraction():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_payload_ratios_and_fraction(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7: lambda_1 = 0.1542, lambda_2 = 0.4139, lambda_3 = 2.018
     assert r.payload_ratios[0] == printed("0.1542")
     assert r.payload_ratios[1] == printed("0.4139")
@@ -258,8 +259,8 @@ def test_example_13_7_payload_ratios_and_fraction():
     assert r.payload_fraction == pytest.approx(0.0262, abs=1e-4)
 
 
-def test_example_13_7_second_order_check():
-    r = optimal_staging(**EX_13_7)
+def test_example_13_7_second_order_check(example_13_7):
+    r = optimal_staging(**example_13_7)
     # Example 13.7, Eq. (13.93): 0.4541, 0.3761, 0.2721. The chapter used eta in s/km and c in
     # km/s; eta * c is dimensionless, so the values are the same in SI.
     assert r.second_order[0] == printed("0.4541")
@@ -267,16 +268,16 @@ def test_example_13_7_second_order_check():
     assert r.second_order[2] == printed("0.2721")
     assert np.all(r.second_order > 0)
     # With Eq. (13.87) the left side of Eq. (13.93) simplifies to 1 - 1/(c_i eta)
-    c = np.array(EX_13_7["isp"]) * G0
+    c = np.array(example_13_7["isp"]) * G0
     assert r.second_order == pytest.approx(1 - 1 / (c * r.eta), rel=1e-12)
 
 
-def test_example_13_7_against_direct_minimisation_over_step_masses():
+def test_example_13_7_against_direct_minimisation_over_step_masses(example_13_7):
     # Independent method: minimise m1 + m2 + m3 directly over the step masses, with the
     # burnout speed (Eqs. 13.73-13.74 and 13.80 for three stages) as an equality constraint.
-    c = np.array(EX_13_7["isp"]) * G0
-    eps = np.array(EX_13_7["structural_ratio"])
-    m_pl = EX_13_7["payload_mass"]
+    c = np.array(example_13_7["isp"]) * G0
+    eps = np.array(example_13_7["structural_ratio"])
+    m_pl = example_13_7["payload_mass"]
     scale = 1e5  # optimise in units of 100 t, for good conditioning
 
     def speed(x):
@@ -294,7 +295,7 @@ def test_example_13_7_against_direct_minimisation_over_step_masses():
         options={"ftol": 1e-14, "maxiter": 500},
     )
     assert solution.success
-    r = optimal_staging(**EX_13_7)
+    r = optimal_staging(**example_13_7)
     assert r.step_masses == pytest.approx(solution.x * scale, rel=1e-5)
     assert r.total_mass == pytest.approx(solution.x.sum() * scale + m_pl, rel=1e-8)
 
@@ -302,7 +303,7 @@ def test_example_13_7_against_direct_minimisation_over_step_masses():
 def test_problem_13_6_two_stage_optimum():
     # Problem 13.6: 10 kg payload to 6.2 km/s; stage 1 Isp 300 s, eps 0.2; stage 2 Isp 235 s,
     # eps 0.3. Printed answer: 1125 kg.
-    r = optimal_staging(6.2e3, [300, 235], [0.2, 0.3], 10)
+    r = optimal_staging(6.2e3, isp=[300, 235], structural_ratio=[0.2, 0.3], payload_mass=10)
     # We get 1134.9 kg, 0.9 % above the printed 1125 kg. The printed answer is consistent
     # with eta rounded to 1.72 s/km before use (the root is 1.7264 s/km; 1.72 s/km gives
     # 1124 kg, and m0 changes about 2.5 times as fast as eta near the root). A different g0
@@ -334,7 +335,7 @@ def test_problem_13_6_against_brute_force_minimisation():
         total_mass, bounds=(low, high), method="bounded", options={"xatol": 1e-12}
     )
     assert best.success
-    r = optimal_staging(v, [300, 235], [e1, e2], m_pl)
+    r = optimal_staging(v, isp=[300, 235], structural_ratio=[e1, e2], payload_mass=m_pl)
     assert r.total_mass == pytest.approx(best.fun, rel=1e-9)
     assert math.log(r.mass_ratios[0]) == pytest.approx(best.x, rel=1e-5)
 
@@ -343,7 +344,8 @@ def test_optimal_identical_stages_equals_restricted_example_13_5():
     # With similar stages the optimum is the symmetric (restricted) vehicle: three stages of
     # Example 13.5 that reach its burnout speed weigh m0 = m_PL/pi = 200,000 kg (Example 13.4).
     restricted = restricted_staging(3, **EX_13_4)
-    r = optimal_staging(restricted.burnout_velocity, [350] * 3, [0.15] * 3, 10_000)
+    r = optimal_staging(restricted.burnout_velocity, isp=[350] * 3, structural_ratio=[0.15] * 3,
+                        payload_mass=10_000)
     assert r.total_mass == printed("200,000", sig=6)
     assert r.total_mass == pytest.approx(restricted.total_mass, rel=1e-11)
     assert r.mass_ratios == pytest.approx([restricted.mass_ratio] * 3, rel=1e-11)
@@ -355,7 +357,7 @@ def test_optimal_identical_stages_equals_restricted_example_13_5():
 
 def test_optimal_single_stage_is_the_rocket_equation():
     # N = 1: no choice; n = exp(v / c) (Eq. 13.39) and m0 from Eq. (13.88)
-    r = optimal_staging(5e3, [350], [0.15], 1000)
+    r = optimal_staging(5e3, isp=[350], structural_ratio=[0.15], payload_mass=1000)
     n = math.exp(5e3 / (350 * G0))
     assert r.mass_ratios == pytest.approx([n], rel=1e-12)
     assert r.total_mass == pytest.approx(1000 + (n - 1) / (1 - 0.15 * n) * 1000, rel=1e-12)
@@ -376,7 +378,8 @@ def test_optimal_result_is_frozen_and_summarises():
 def test_optimal_near_the_speed_limit_is_finite():
     c = np.array([300.0, 300.0]) * G0
     v_max = float(np.sum(c * np.log(1 / np.array([0.2, 0.2]))))
-    r = optimal_staging(v_max * (1 - 1e-9), [300, 300], [0.2, 0.2], 1.0)
+    r = optimal_staging(v_max * (1 - 1e-9), isp=[300, 300], structural_ratio=[0.2, 0.2],
+                        payload_mass=1.0)
     assert np.isfinite(r.total_mass)
     assert r.mass_ratios == pytest.approx([5.0, 5.0], rel=1e-8)  # n_i -> 1/eps_i
 
@@ -385,7 +388,8 @@ def test_optimal_too_close_to_the_limit_for_floats_is_reported():
     c = np.full(30, 300 * G0)
     v_max = float(np.sum(c * np.log(5.0)))
     with pytest.raises(InfeasibleDesignError, match="floating-point"):
-        optimal_staging(np.nextafter(v_max, 0), [300] * 30, [0.2] * 30, 1.0)
+        optimal_staging(np.nextafter(v_max, 0), isp=[300] * 30, structural_ratio=[0.2] * 30,
+                        payload_mass=1.0)
 
 
 # ---------------------------------------------------------------------------------------
@@ -427,7 +431,7 @@ def test_restricted_staging_rejects(name, value):
 
 def test_restricted_staging_message_names_value_and_range():
     with pytest.raises(ValueError, match=r"structural_ratio must be in \(0, 1\), got 1\.2"):
-        restricted_staging(3, 350, 1.2, 0.05, 10_000)
+        restricted_staging(**{**EX_13_4, "n_stages": 3, "structural_ratio": 1.2})
 
 
 @pytest.mark.parametrize(
@@ -497,11 +501,88 @@ def test_optimal_staging_rejects_unreachable_speed():
     assert issubclass(InfeasibleDesignError, ValueError)
 
 
-def test_optimal_staging_rejects_speed_too_low_for_all_stages():
-    # A good first stage alone already gives 100 m/s at a small mass; the optimum of Eq. (13.87)
-    # would give the poor second stage n <= 1 (no propellant), so N = 2 has no optimum.
-    with pytest.raises(InfeasibleDesignError, match="burnout_velocity must be > .* stage 2"):
-        optimal_staging(100.0, [450, 200], [0.1, 0.3], 1.0)
+def test_low_speed_leaves_the_poor_stage_idle():
+    # A good first stage alone gives 100 m/s at a small mass; Eq. (13.87) would give the poor
+    # second stage n <= 1, so the true optimum leaves it idle: the one-stage vehicle of the
+    # rocket equation, n1 = exp(v / c1), m0 = m_PL (1 + (n1 - 1)/(1 - n1 eps1)) (Eq. 13.88).
+    r = optimal_staging(100.0, isp=[450, 200], structural_ratio=[0.1, 0.3], payload_mass=1.0)
+    n1 = math.exp(100.0 / (450 * G0))
+    assert r.idle.tolist() == [False, True]
+    assert r.mass_ratios.tolist() == pytest.approx([n1, 1.0], rel=1e-12)
+    assert r.total_mass == pytest.approx(1 + (n1 - 1) / (1 - n1 * 0.1), rel=1e-12)
+    assert r.step_masses[1] == 0.0 and r.propellant_masses[1] == 0.0
+    assert math.isinf(r.payload_ratios[1]) and math.isnan(r.second_order[1])
+    assert r.second_order[0] > 0
+    assert r.stage_delta_vs.tolist() == pytest.approx([100.0, 0.0], abs=1e-9)
+    assert "stage 2 idle" in r.summary()
+    assert r.stage_table().rows[1][-1] == "idle"
+    with pytest.raises(ValueError, match="read-only"):
+        r.idle[0] = True
+
+
+def test_burnout_speed_range_of_example_13_7():
+    r = burnout_speed_range(EX_13_7["isp"], EX_13_7["structural_ratio"])
+    c = np.array(EX_13_7["isp"]) * G0
+    eps = np.array(EX_13_7["structural_ratio"])
+    assert r.limit == pytest.approx(float(np.sum(c * np.log(1 / eps))), rel=1e-15)
+    # Stage 3 (300 s, 0.20) has the lowest c (1 - eps), so it is the last to get propellant: at
+    # eta = 1/(c3 (1 - eps3)) the other two have the mass ratios of Eq. (13.87).
+    eta = 1 / (c[2] * (1 - eps[2]))
+    by_hand = sum(c[i] * math.log((c[i] * eta - 1) / (c[i] * eps[i] * eta)) for i in (0, 1))
+    assert r.first_idle_stage == 3
+    assert r.all_stages_above == pytest.approx(by_hand, rel=1e-12)
+    assert r.activation_speeds[0] == 0.0  # the best stage is used at any speed
+    # Example 13.7's 10 km/s is above it: all three stages in use
+    assert r.all_stages_above < EX_13_7["burnout_velocity"] < r.limit
+    below = optimal_staging(**{**EX_13_7, "burnout_velocity": 0.999 * r.all_stages_above})
+    above = optimal_staging(**{**EX_13_7, "burnout_velocity": 1.001 * r.all_stages_above})
+    assert below.idle.tolist() == [False, False, True]
+    assert not above.idle.any() and above.mass_ratios[2] == pytest.approx(1.0, abs=2e-3)
+
+
+def _brute_force_total_mass(isp, eps, v, m_pl):
+    """Lightest vehicle by SLSQP over u_i = ln n_i in [0, ln(1/eps_i)), sum c_i u_i = v.
+
+    The masses are stacked by hand from the top (Eq. 13.75 per stage), not with rocketlib.
+    """
+    c, eps = np.asarray(isp) * G0, np.asarray(eps)
+    u_max = np.log(1 / eps)
+
+    def log_mass(u):  # ln(m0/m_PL) = sum ln[(1 - eps) n / (1 - eps n)], Eq. (13.79)
+        n = np.exp(u)
+        return float(np.sum(np.log((1 - eps) * n / (1 - eps * n))))
+
+    start = u_max * v / float(np.sum(c * u_max))  # the same fraction of each stage's limit
+    best = minimize(log_mass, start, method="SLSQP",
+                    bounds=[(0.0, b * (1 - 1e-9)) for b in u_max],
+                    constraints=[{"type": "eq", "fun": lambda u: (c @ u - v) / v}],
+                    options={"ftol": 1e-15, "maxiter": 1000})
+    assert best.success, best.message
+    mass = m_pl
+    for n_i, e_i in zip(np.exp(best.x)[::-1], eps[::-1], strict=True):
+        mass += (n_i - 1) / (1 - n_i * e_i) * mass
+    return mass, best.x
+
+
+def test_optimal_staging_against_brute_force_on_random_designs():
+    # 1-5 stages with random Isp and eps at random speeds, a good share of them low enough
+    # for some stages to be idle (seeded: the same designs on every run).
+    rng = np.random.default_rng(20261215)
+    idle_designs = 0
+    for _ in range(60):
+        n = int(rng.integers(1, 6))
+        isp = rng.uniform(200.0, 460.0, n)
+        eps = rng.uniform(0.05, 0.3, n)
+        limit = float(np.sum(isp * G0 * np.log(1 / eps)))
+        v = limit * rng.uniform(0.02, 0.85)
+        r = optimal_staging(v, isp=isp, structural_ratio=eps, payload_mass=1000.0)
+        mass, u = _brute_force_total_mass(isp, eps, v, 1000.0)
+        assert r.total_mass == pytest.approx(mass, rel=1e-6)
+        assert r.total_mass <= mass * (1 + 1e-9)  # never heavier than what SLSQP finds
+        assert r.idle.tolist() == (u < 1e-6).tolist()
+        assert r.stage_delta_vs.sum() == pytest.approx(v, rel=1e-12)
+        idle_designs += bool(r.idle.any())
+    assert idle_designs >= 10
 
 
 # ---------------------------------------------------------------------------------------
@@ -520,7 +601,8 @@ PROPERTY = settings(max_examples=60, deadline=None)
 def test_restricted_totals_do_not_depend_on_n(n, isp, eps, pi_pl, m_pl):
     # Examples 13.4-13.5: total empty and propellant masses equal the single-stage ones,
     # eps (m0 - m_PL) and (1 - eps)(m0 - m_PL)
-    r = restricted_staging(n, isp, eps, pi_pl, m_pl)
+    r = restricted_staging(n, isp=isp, structural_ratio=eps, payload_fraction=pi_pl,
+                           payload_mass=m_pl)
     m0 = m_pl / pi_pl
     assert r.total_mass == pytest.approx(m0, rel=1e-14)
     assert r.empty_masses.sum() == pytest.approx(eps * (m0 - m_pl), rel=1e-11)
@@ -533,9 +615,10 @@ def test_restricted_totals_do_not_depend_on_n(n, isp, eps, pi_pl, m_pl):
 @given(st.integers(1, 30), isps, structural_ratios, payload_fractions)
 def test_restricted_speed_grows_with_n_below_the_limit(n, isp, eps, pi_pl):
     # Eq. (13.59) increases with N and stays below Eq. (13.61) (Fig. 13.8)
-    v_n = restricted_staging(n, isp, eps, pi_pl, 1.0).burnout_velocity
-    v_next = restricted_staging(n + 1, isp, eps, pi_pl, 1.0).burnout_velocity
-    v_inf = burnout_velocity_limit(isp, eps, pi_pl)
+    stages = dict(isp=isp, structural_ratio=eps, payload_fraction=pi_pl, payload_mass=1.0)
+    v_n = restricted_staging(n, **stages).burnout_velocity
+    v_next = restricted_staging(n + 1, **stages).burnout_velocity
+    v_inf = burnout_velocity_limit(isp, structural_ratio=eps, payload_fraction=pi_pl)
     assert v_n < v_next < v_inf
 
 
@@ -554,9 +637,10 @@ def _speed_range(isp, eps):
 def test_optimal_identical_stages_are_the_restricted_vehicle(n, isp, eps, f, m_pl):
     v_min, v_max = _speed_range([isp] * n, [eps] * n)
     assert v_min == pytest.approx(0.0, abs=1e-9 * v_max)
-    r = optimal_staging(f * v_max, [isp] * n, [eps] * n, m_pl)
+    r = optimal_staging(f * v_max, isp=[isp] * n, structural_ratio=[eps] * n, payload_mass=m_pl)
     assert r.mass_ratios == pytest.approx(np.full(n, r.mass_ratios.mean()), rel=1e-12)
-    restricted = restricted_staging(n, isp, eps, r.payload_fraction, m_pl)
+    restricted = restricted_staging(n, isp=isp, structural_ratio=eps,
+                                    payload_fraction=r.payload_fraction, payload_mass=m_pl)
     assert restricted.burnout_velocity == pytest.approx(f * v_max, rel=1e-9)
     assert restricted.mass_ratio == pytest.approx(r.mass_ratios[0], rel=1e-9)
 
@@ -577,7 +661,7 @@ def test_optimal_is_never_heavier_than_a_perturbed_staging(stages, f, size):
     isp, eps, direction = (np.array(x) for x in stages)
     v_min, v_max = _speed_range(isp, eps)
     v = v_min + f * (v_max - v_min)
-    r = optimal_staging(v, isp, eps, 100.0)
+    r = optimal_staging(v, isp=isp, structural_ratio=eps, payload_mass=100.0)
     assert np.all(r.mass_ratios > 1) and np.all(r.mass_ratios < 1 / eps)
     assert np.all(r.second_order > 0)
     # the burnout speed is met (Eq. 13.80) and the masses are those of Eq. (13.88)
@@ -603,7 +687,8 @@ def test_step_masses_from_the_printed_mass_ratios_of_example_13_7():
     # Chapter 13, Example 13.7: Eq. (13.88) with the printed n = 4.541, 2.507, 1.361 gives the
     # printed step masses 165,700 / 18,070 / 2477 kg, as far as 4-figure ratios allow: rounding
     # n3 = 1.36062 to 1.361 moves m3 by (dn/n-1) ~ 0.1 %
-    m = step_masses([4.541, 2.507, 1.361], [0.10, 0.15, 0.20], 5000)
+    m = step_masses([4.541, 2.507, 1.361], structural_ratio=EX_13_7["structural_ratio"],
+                    payload_mass=EX_13_7["payload_mass"])
     assert m == pytest.approx([165_700, 18_070, 2477], rel=2e-3)
 
 
@@ -611,10 +696,12 @@ def test_step_masses_two_stages_by_hand_and_as_the_optimum():
     # Eq. (13.75) by hand: m2 = (n2 - 1)/(1 - n2 eps2) m_PL, m1 = (n1 - 1)/(1 - n1 eps1)(m2 + m_PL)
     m2 = (2.0 - 1) / (1 - 2.0 * 0.2) * 100
     m1 = (3.0 - 1) / (1 - 3.0 * 0.1) * (m2 + 100)
-    assert step_masses([3.0, 2.0], [0.1, 0.2], 100).tolist() == pytest.approx([m1, m2], rel=1e-14)
-    r = optimal_staging(10e3, [400, 350, 300], [0.10, 0.15, 0.20], 5000)
-    assert step_masses(r.mass_ratios, [0.10, 0.15, 0.20], 5000) == pytest.approx(r.step_masses,
-                                                                                rel=1e-12)
+    ours = step_masses([3.0, 2.0], structural_ratio=[0.1, 0.2], payload_mass=100)
+    assert ours.tolist() == pytest.approx([m1, m2], rel=1e-14)
+    r = optimal_staging(**EX_13_7)
+    again = step_masses(r.mass_ratios, structural_ratio=EX_13_7["structural_ratio"],
+                        payload_mass=EX_13_7["payload_mass"])
+    assert again == pytest.approx(r.step_masses, rel=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -629,4 +716,4 @@ def test_step_masses_two_stages_by_hand_and_as_the_optimum():
 )
 def test_step_masses_bad_input(ratios, eps, message):
     with pytest.raises(ValueError, match=message):
-        step_masses(ratios, eps, 100)
+        step_masses(ratios, structural_ratio=eps, payload_mass=100)
