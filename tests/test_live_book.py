@@ -144,3 +144,12 @@ def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):
     doc += nodes.figure("", ids=["fig-13-3"])
     live._insert(app, doc, "book/x")
     assert not list(doc.findall(nodes.raw)) and not app.live_pages
+
+
+def test_a_hash_mismatch_stops_the_build(monkeypatch):
+    def fetch():
+        raise runtime.VerificationError("numpy: sha256 differs")
+
+    monkeypatch.setattr(runtime, "fetch", fetch)
+    with pytest.raises(RuntimeError, match="VERIFICATION FAILED"):
+        live._init(_app(live_ok_fetch=True))

@@ -192,3 +192,15 @@ def test_exercises_notebook_runs_in_jupyterlite(browser, server):
     timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
     timings["jupyterlite_run_all_to_verdict_s"] = round(time.perf_counter() - started, 1)
     TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
+
+
+def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):
+    """From file:// the page still reads, and a click explains instead of failing."""
+    browser.get((HTML / FIGURES["13.3"]).as_uri())
+    button = browser.find_element(By.CSS_SELECTOR, '[data-live-figure="13.3"]')
+    assert button.is_displayed()
+    browser.execute_script("arguments[0].scrollIntoView(); arguments[0].click();", button)
+    box = button.find_element(By.XPATH, "./ancestor::div[contains(@class,'live-figure')]")
+    WebDriverWait(browser, 10).until(lambda d: "web server" in box.text or "HTTP" in box.text)
+    assert "make serve" in box.text
+    assert not box.find_elements(By.CSS_SELECTOR, ".live-controls")

@@ -17,8 +17,9 @@
   values; no solutions in the student edition) beside the HTML, in
   ``<outdir>/../notebooks/``, and makes the pages' download buttons serve them.
 
-Where the runtime cannot be fetched or verified (no registry, a hash mismatch), the
-book builds without the live parts and says so; no button is inserted.
+Where the runtime cannot be fetched (no registry), the book builds without the live
+parts and says so; no button is inserted. A file that does not match its pinned hash
+stops the build.
 Set ``LIVE_BOOK=0`` to build without them on purpose.
 """
 
@@ -53,7 +54,10 @@ def _init(app):
         return
     try:
         runtime.fetch()
-    except (runtime.VerificationError, ConnectionError, OSError) as error:
+    except runtime.VerificationError as error:
+        # a file that is not the pinned one is an alarm, not a missing file: stop the build
+        raise RuntimeError(f"live book: VERIFICATION FAILED: {error}") from error
+    except (ConnectionError, OSError) as error:
         logger.info(f"live book: LEFT OUT: the in-browser runtime is not available ({error}); "
                     "the static book is built without live figures", color="red")
         return

@@ -9,8 +9,8 @@
   const script = document.currentScript;
   const base = new URL("./", script.src); // .../_static/live/
   const servedAsFile = location.protocol === "file:";
-  const NEEDS_SERVER = "Live figures and notebooks run Python in your browser, which needs the " +
-    "book to be served over HTTP (for example `make serve`), not opened as a file.";
+  const NEEDS_SERVER = "Live figures and notebooks run Python in your browser, which needs a web " +
+    "server (HTTP): this page was opened as a file. Serve the book, for example with `make serve`.";
 
   const fmt = (value, format, integer) => {
     const m = /\.(\d+)([fe])/.exec(format || "");
