@@ -61,3 +61,14 @@ def test_old_locations_still_work():
     assert callable(glue_exercises)
     with pytest.raises(AttributeError):
         tables.glue_numbers  # noqa: B018
+
+
+def test_without_myst_nb_nothing_is_glued_but_input_is_still_checked(monkeypatch):
+    # plain Jupyter or JupyterLite: the reader notebooks carry the text already
+    import sys
+
+    monkeypatch.setitem(sys.modules, "myst_nb", None)  # import myst_nb -> ImportError
+    assert book.glue_numbers(x=2.5) == {"x": 2.5}
+    with pytest.raises(ValueError, match="x must be a real number"):
+        book.glue_numbers(x="2.5")
+    assert book.glue_exercises("13.3") == ("E13.3.1", "E13.3.2", "E13.3.3")
