@@ -217,14 +217,15 @@ def forces_diagram(show_center_of_curvature=True):
     **T** acts along the velocity **v**, the drag **D** against it and the
     weight m**g** toward the earth's centre. The unit tangent u_t points along
     **v** and the unit normal u_n toward the centre of curvature C of the path,
-    at the radius of curvature rho; the flight-path angle gamma is measured from
-    the local horizontal and h is the altitude. These are the forces and
+    at the radius of curvature varrho (the book's symbol, so that rho stays the air
+    density); the flight-path angle gamma is measured from the local horizontal
+    and h is the altitude. These are the forces and
     directions that Eqs. (13.4)-(13.8) resolve.
 
     Parameters
     ----------
     show_center_of_curvature : bool, optional
-        Also draw the centre of curvature C and the radius of curvature rho
+        Also draw the centre of curvature C and the radius of curvature varrho
         (default True).
 
     Returns
@@ -313,7 +314,7 @@ def forces_diagram(show_center_of_curvature=True):
         ax.plot(*centre, "o", color=_INK, ms=4)
         ax.text(*(centre + np.array([0.2, -0.05])), r"$C$", fontsize=13, ha="left",
                 va="center")
-        ax.text(*(q + 0.7 * rho * nq + 0.3 * tq), r"$\rho$", fontsize=14, ha="center",
+        ax.text(*(q + 0.7 * rho * nq + 0.3 * tq), r"$\varrho$", fontsize=14, ha="center",
                 va="center")
     return fig
 
