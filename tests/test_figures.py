@@ -122,10 +122,10 @@ def test_forces_diagram_names_every_force_and_direction():
     drawn = " ".join(texts(figures.forces_diagram()))
     for symbol in [r"\mathbf{T}", r"\mathbf{D}", r"m\mathbf{g}", r"\mathbf{v}",
                    r"\hat{\mathbf{u}}_t", r"\hat{\mathbf{u}}_n", r"\gamma", "$h$", "$C$",
-                   r"\rho", "local horizontal"]:
+                   r"\varrho", "local horizontal"]:
         assert symbol in drawn
     without_centre = " ".join(texts(figures.forces_diagram(show_center_of_curvature=False)))
-    assert "$C$" not in without_centre and r"\rho" not in without_centre
+    assert "$C$" not in without_centre and r"\varrho" not in without_centre
 
 
 @pytest.mark.parametrize("n", [1, 2, 3])
