@@ -64,6 +64,7 @@ __all__ = [
     "stage_count_figure",
     "staging_comparison_figure",
     "thrust_altitude_figure",
+    "thrust_derivation_diagram",
 ]
 
 WIDTH = 7.0
@@ -317,6 +318,104 @@ def forces_diagram(show_center_of_curvature=True):
                 va="center")
         ax.text(*(q + 0.7 * rho * nq + 0.3 * tq), r"$\varrho$", fontsize=14, ha="center",
                 va="center")
+    return fig
+
+
+# --------------------------------------------------------------------------------------------
+# Fig. 13.2: the momentum balance behind the thrust equation
+# --------------------------------------------------------------------------------------------
+
+def _side_rocket(ax, x_tail, y, length, height, label=None, color="#5b5b5b"):
+    """A rocket lying along +x: nozzle at ``x_tail``, nose at ``x_tail + length``.
+
+    Returns the x of the nozzle exit plane and its half height.
+    """
+    nozzle, nose = 0.16 * length, 0.2 * length
+    exit_half, throat_half, half = 0.36 * height, 0.18 * height, 0.5 * height
+    body = [(x_tail + nozzle, y - half), (x_tail + length - nose, y - half),
+            (x_tail + length, y), (x_tail + length - nose, y + half),
+            (x_tail + nozzle, y + half)]
+    bell = [(x_tail, y - exit_half), (x_tail + nozzle, y - throat_half),
+            (x_tail + nozzle, y + throat_half), (x_tail, y + exit_half)]
+    ax.add_patch(patches.Polygon(body, closed=True, facecolor=color, edgecolor=_INK, lw=1.0,
+                                 zorder=3))
+    ax.add_patch(patches.Polygon(bell, closed=True, facecolor="#8a8a8a", edgecolor=_INK,
+                                 lw=1.0, zorder=3))
+    if label:
+        ax.text(x_tail + nozzle + 0.45 * (length - nozzle - nose), y, label, color="white",
+                fontsize=_LABEL_SIZE + 1, ha="center", va="center", zorder=4)
+    return x_tail, exit_half
+
+
+def thrust_derivation_diagram():
+    """The momentum balance that gives the thrust equation, Fig. 13.2 (a diagram).
+
+    Panel (a): the system of rocket and propellant at time t, of mass m moving
+    at v, and the same system at t + dt, when the rocket of mass m - dm moves at
+    v + dv and the expelled element dm of exhaust moves backwards at v_e (all
+    along the rocket's axis, the unit vector i). Panel (b): the pressures on the
+    control volume around the rocket, the ambient p_a everywhere except over the
+    nozzle exit area A_e, where the exhaust pressure p_e acts. The difference
+    gives the pressure thrust (p_e - p_a) A_e of Eq. (13.16); the momentum
+    balance of panel (a) is Eq. (13.9).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The two-panel diagram (no axes: it is a sketch, not to scale).
+    """
+    fig, ax = _diagram((0.0, 14.0), (0.0, 6.6), scale=WIDTH / 14)
+    big = _LABEL_SIZE + 2
+
+    # (a) the system at t and at t + dt
+    ax.text(0.1, 6.35, "(a) the system at $t$ and at $t + \\Delta t$", fontsize=_LABEL_SIZE,
+            ha="left", va="center")
+    ax.text(0.1, 5.3, "$t$", fontsize=big, ha="left", va="center")
+    _side_rocket(ax, 2.0, 4.9, 3.4, 0.95, label="$m$")
+    _arrow(ax, (5.6, 4.9), (6.7, 4.9), r"$v$", label_at=(6.2, 5.35), color=_BLUE, width=1.8)
+    ax.text(0.1, 3.35, "$t + \\Delta t$", fontsize=big, ha="left", va="center")
+    _side_rocket(ax, 2.5, 2.2, 3.3, 0.9, label="$m - \\Delta m$")
+    _arrow(ax, (6.0, 2.2), (6.9, 2.2), r"$v + \Delta v$", label_at=(6.45, 2.75), color=_BLUE,
+           width=1.8)
+    ax.add_patch(patches.Circle((1.55, 2.2), 0.28, facecolor=_ORANGE, edgecolor=_INK, lw=0.8,
+                                zorder=3))
+    ax.text(1.55, 1.6, r"$\Delta m$", fontsize=big, ha="center", va="center")
+    _arrow(ax, (1.2, 2.2), (0.2, 2.2), r"$v_e$", label_at=(0.6, 2.65), color=_RED, width=1.8)
+    _arrow(ax, (0.3, 0.55), (1.2, 0.55), r"$\hat{\mathbf{i}}$", label_at=(1.45, 0.62),
+           width=1.2)
+    ax.plot([7.25, 7.25], [0.3, 6.3], color=_GREY, lw=0.8)
+
+    # (b) pressures on the control volume
+    ax.text(7.6, 6.35, "(b) pressures on the control volume", fontsize=_LABEL_SIZE,
+            ha="left", va="center")
+    y, x_tail, length, height = 3.4, 8.7, 3.9, 1.3
+    x_exit, exit_half = _side_rocket(ax, x_tail, y, length, height)
+    left, right, low, high = x_exit, x_tail + length + 0.25, y - 0.95, y + 0.95
+    ax.add_patch(patches.Rectangle((left, low), right - left, high - low, fill=False,
+                                   edgecolor=_INK, lw=1.0, ls="--", zorder=2))
+    arrow = {"arrowstyle": "-|>", "lw": 1.1, "mutation_scale": 9, "shrinkA": 0, "shrinkB": 0}
+
+    def push(start, end, color):
+        ax.annotate("", xy=end, xytext=start, arrowprops={**arrow, "color": color})
+
+    for x in np.linspace(left + 0.5, right - 0.4, 6):  # p_a on the top and the bottom
+        push((x, high + 0.55), (x, high + 0.05), _PURPLE)
+        push((x, low - 0.55), (x, low - 0.05), _PURPLE)
+    for yy in np.linspace(low + 0.3, high - 0.3, 4):   # p_a on the nose end
+        push((right + 0.55, yy), (right + 0.05, yy), _PURPLE)
+    for yy in (low + 0.12, high - 0.12):               # p_a on the tail face beside the exit
+        push((left - 0.55, yy), (left - 0.05, yy), _PURPLE)
+    for yy in np.linspace(y - 0.8 * exit_half, y + 0.8 * exit_half, 3):  # p_e over A_e
+        push((left - 0.75, yy), (left - 0.05, yy), _RED)
+    ax.text(left + 0.5 * (right - left), high + 0.8, "$p_a$", color=_PURPLE, fontsize=big,
+            ha="center", va="center")
+    ax.text(left - 1.05, y, "$p_e$", color=_RED, fontsize=big, ha="right", va="center")
+    ax.annotate("", xy=(left + 0.12, y + exit_half), xytext=(left + 0.12, y - exit_half),
+                arrowprops={"arrowstyle": "<|-|>", "color": _INK, "lw": 0.9, "shrinkA": 0,
+                            "shrinkB": 0, "mutation_scale": 7}, zorder=5)
+    ax.text(left + 0.3, y - exit_half - 0.35, "$A_e$", fontsize=big, ha="left", va="center")
+    ax.text(7.6, 0.8, "net pressure force: $(p_e - p_a)\\,A_e\\,\\hat{\\mathbf{i}}$",
+            fontsize=_LABEL_SIZE, ha="left", va="center")
     return fig
 
 

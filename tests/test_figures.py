@@ -398,3 +398,16 @@ def test_staging_comparison_of_similar_stages_is_restricted_staging():
                            if line.get_marker() == "o")
     assert optimal == pytest.approx(restricted, rel=1e-4)
     assert optimal == pytest.approx(200.0, rel=5e-4)
+
+
+def test_thrust_derivation_diagram_draws_both_states_and_the_pressures():
+    # Fig. 13.2 of the chapter: (a) the system at t (m, v) and at t + dt (m - dm at v + dv,
+    # the exhaust dm at v_e), the terms of Eq. (13.9); (b) p_a around, p_e over A_e, Eq. (13.16)
+    fig = figures.thrust_derivation_diagram()
+    assert isinstance(fig, Figure) and not Gcf.get_all_fig_managers()
+    drawn = " ".join(texts(fig))
+    for symbol in ["(a)", "(b)", "$m$", "$v$", r"$m - \Delta m$", r"$v + \Delta v$",
+                   r"$\Delta m$", "$v_e$", r"\hat{\mathbf{i}}", "$p_a$", "$p_e$", "$A_e$",
+                   r"(p_e - p_a)"]:
+        assert symbol in drawn, symbol
+    assert fig._repr_png_().startswith(b"\x89PNG")
