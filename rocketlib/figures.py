@@ -530,7 +530,11 @@ class _GravityTurnPlot:
         self.q_line, = self.ax_q.plot([], [], color=_BLUE, lw=2.0)
         marker = {"ls": "none", "ms": 8, "zorder": 4, "markeredgecolor": "white",
                   "clip_on": False}
-        self.end_marks = [ax.plot([], [], "o", color=_RED, **marker)[0]
+        # Burnout is a ring drawn above the max-q diamond: where max q comes at burnout
+        # (a shallow pitchover, E13.4.4) both stay visible, the diamond inside the ring.
+        ring = {"ls": "none", "ms": 13, "zorder": 5, "markerfacecolor": "none",
+                "markeredgecolor": _RED, "markeredgewidth": 2.2, "clip_on": False}
+        self.end_marks = [ax.plot([], [], "o", color=_RED, **ring)[0]
                           for ax in (self.ax_path, self.ax_q)]
         self.max_q_marks = [ax.plot([], [], "D", color=_ORANGE, **marker)[0]
                             for ax in (self.ax_path, self.ax_q)]
@@ -539,7 +543,9 @@ class _GravityTurnPlot:
         key = {"transform": self.figure.transFigure, "ls": "none", "ms": 8,
                "markeredgecolor": "white"}
         self.end_key = self.figure.add_artist(Line2D([0.17], [0.925], marker="o", color=_RED,
-                                                     **key))
+                                                     **{**key, "ms": 11, "markeredgewidth": 2.0,
+                                                        "markerfacecolor": "none",
+                                                        "markeredgecolor": _RED}))
         self.max_q_key = self.figure.add_artist(Line2D([0.57], [0.925], marker="D",
                                                        color=_ORANGE, **key))
         note = {"fontsize": _SMALL_SIZE, "ha": "left", "va": "center"}
