@@ -365,10 +365,10 @@ def thrust_derivation_diagram():
         The two-panel diagram (no axes: it is a sketch, not to scale).
     """
     fig, ax = _diagram((0.0, 14.0), (0.0, 6.6), scale=WIDTH / 14)
-    big = _LABEL_SIZE + 2
+    big, title = 14, 12  # [pt]: legible at a phone's width too
 
     # (a) the system at t and at t + dt
-    ax.text(0.1, 6.35, "(a) the system at $t$ and at $t + \\Delta t$", fontsize=_LABEL_SIZE,
+    ax.text(0.1, 6.35, "(a) the system at $t$ and at $t + \\Delta t$", fontsize=title,
             ha="left", va="center")
     ax.text(0.1, 5.3, "$t$", fontsize=big, ha="left", va="center")
     _side_rocket(ax, 2.0, 4.9, 3.4, 0.95, label="$m$")
@@ -386,7 +386,7 @@ def thrust_derivation_diagram():
     ax.plot([7.25, 7.25], [0.3, 6.3], color=_GREY, lw=0.8)
 
     # (b) pressures on the control volume
-    ax.text(7.6, 6.35, "(b) pressures on the control volume", fontsize=_LABEL_SIZE,
+    ax.text(7.45, 6.35, "(b) pressures on the control volume", fontsize=title,
             ha="left", va="center")
     y, x_tail, length, height = 3.4, 8.7, 3.9, 1.3
     x_exit, exit_half = _side_rocket(ax, x_tail, y, length, height)
@@ -414,8 +414,8 @@ def thrust_derivation_diagram():
                 arrowprops={"arrowstyle": "<|-|>", "color": _INK, "lw": 0.9, "shrinkA": 0,
                             "shrinkB": 0, "mutation_scale": 7}, zorder=5)
     ax.text(left + 0.3, y - exit_half - 0.35, "$A_e$", fontsize=big, ha="left", va="center")
-    ax.text(7.6, 0.8, "net pressure force: $(p_e - p_a)\\,A_e\\,\\hat{\\mathbf{i}}$",
-            fontsize=_LABEL_SIZE, ha="left", va="center")
+    ax.text(7.6, 1.0, "net pressure force:\n$(p_e - p_a)\\,A_e\\,\\hat{\\mathbf{i}}$",
+            fontsize=title, ha="left", va="center")
     return fig
 
 
