@@ -4,7 +4,7 @@ author: The rocketlib course authors
 copyright: "2026"
 logo: book/_static/logo.svg
 only_build_toc_files: true
-exclude_patterns: [".venv", "_build", "tests", "benchmarks", "rocketlib", ".pytest_cache", ".hypothesis", ".ruff_cache", "*.egg-info", "README.md", "LICENSE*", "**/.ipynb_checkpoints"]
+exclude_patterns: [".venv", "_build", ".cache", ".github", "tests", "benchmarks", "rocketlib", ".pytest_cache", ".hypothesis", ".ruff_cache", "*.egg-info", "README.md", "LICENSE*", "**/.ipynb_checkpoints"]
 
 # The build executes the notebooks into _build/.jupyter_cache (re-run only when a notebook's
 # code changes); book/execution_status.md shows each run. nbval checks the committed outputs.

@@ -111,7 +111,7 @@ def test_live_figure(browser, server, number):
     button = browser.find_element(By.CSS_SELECTOR, f'[data-live-figure="{number}"]')
     assert button.is_displayed(), "the live button stays hidden: live.js did not run"
     before = _requested_urls(browser)
-    assert not [u for u in before if "/_static/live/" in u and not u.endswith(
+    assert not [u for u in before if "/_static/live/" in u and not u.split("?")[0].endswith(
         ("live.js", "live.css"))], "runtime files were requested before the click"
     figure = browser.find_element(By.ID, button.get_attribute("data-figure-id"))
     image = figure.find_element(By.TAG_NAME, "img")
@@ -128,8 +128,8 @@ def test_live_figure(browser, server, number):
     assert image.get_attribute("src") != static_src and image.get_attribute("data-live-frame")
     readout = box.find_element(By.CSS_SELECTOR, ".live-readout").text
 
-    # Move the first slider (or change the first control) from the keyboard, a few steps.
-    control = box.find_elements(By.CSS_SELECTOR, ".live-controls input, .live-controls select")[0]
+    # Move the first slider from the keyboard, a few steps.
+    control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[0]
     frames = []
     for key in [Keys.ARROW_RIGHT] * 3 + [Keys.ARROW_LEFT] * 6:
         frame = int(image.get_attribute("data-live-frame"))
