@@ -65,6 +65,14 @@ class Host:
         """The controls as a JSON list, in the explorer's order."""
         return json.dumps([_describe(n, c) for n, c in self.explorer.controls.items()])
 
+    def values(self):
+        """Every control's current value (as ``describe`` gives it), by name, as JSON.
+
+        Controls may be linked (one control sets another); the page updates its inputs
+        from this after every redraw.
+        """
+        return json.dumps({n: _describe(n, c)["value"] for n, c in self.explorer.controls.items()})
+
     def readout(self):
         """The explorer's readout (HTML text), or '' where it has none."""
         readout = getattr(self.explorer, "readout", None)

@@ -21,13 +21,13 @@
 
   function control(spec, id, onChange) {
     const row = document.createElement("div");
+    let update = () => {};
     row.className = "live-control";
     const label = document.createElement("label");
     label.htmlFor = id;
     label.textContent = spec.label;
     row.append(label);
     let input;
-    let read = null;
     if (spec.kind === "range" || spec.kind === "logrange") {
       input = document.createElement("input");
       input.type = "range";
@@ -41,12 +41,17 @@
       const show = () => { output.textContent = fmt(toValue(+input.value), spec.format, spec.integer); };
       show();
       input.setAttribute("aria-valuetext", output.textContent);
-      read = () => toValue(+input.value);
+      const read = () => toValue(+input.value);
       input.addEventListener("input", () => {
         show();
         input.setAttribute("aria-valuetext", output.textContent);
         onChange(spec.name, read());
       });
+      update = (v) => {
+        input.value = toPosition(v);
+        show();
+        input.setAttribute("aria-valuetext", output.textContent);
+      };
       row.append(input, output);
     } else if (spec.kind === "number") {
       input = document.createElement("input");
@@ -57,6 +62,7 @@
         input.value = v;
         onChange(spec.name, v);
       });
+      update = (v) => { input.value = v; };
       row.append(input);
     } else if (spec.kind === "select" || spec.kind === "multiselect") {
       input = document.createElement("select");
@@ -68,17 +74,21 @@
       });
       input.addEventListener("change", () => onChange(spec.name,
         [...input.selectedOptions].map((o) => +o.value)));
+      update = (v) => { [...input.options].forEach((o, i) => { o.selected = v.includes(i); }); };
       row.append(input);
     } else {
       input = document.createElement("input");
       input.type = "checkbox";
       input.checked = spec.value;
       input.addEventListener("change", () => onChange(spec.name, input.checked));
+      update = (v) => { input.checked = v; };
       row.prepend(input);
     }
     input.id = id;
     input.name = spec.name;
     if (spec.tooltip) input.title = spec.tooltip;
+    // Python may change this control too (linked controls): follow it, unless in use.
+    row.follow = (v) => { if (document.activeElement !== input) update(v); };
     return row;
   }
 
@@ -97,6 +107,7 @@
     let busy = false;
     let pending = null;
     let frames = 0;
+    let rows = new Map(); // control name -> its row
     let url = null;
     const readout = document.createElement("div");
     readout.className = "live-readout";
@@ -131,8 +142,11 @@
         form.className = "live-controls";
         form.setAttribute("aria-label", `Controls of the live ${button.dataset.liveFigure}`);
         form.addEventListener("submit", (e) => e.preventDefault());
-        data.controls.forEach((spec, i) =>
-          form.append(control(spec, `${button.dataset.figureId}-live-${i}`, changed)));
+        data.controls.forEach((spec, i) => {
+          const row = control(spec, `${button.dataset.figureId}-live-${i}`, changed);
+          rows.set(spec.name, row);
+          form.append(row);
+        });
         const reset = document.createElement("button");
         reset.type = "button";
         reset.className = "live-stop";
@@ -156,6 +170,7 @@
           ((performance.now() - clicked) / 1000).toFixed(1)} s). Move a control to re-simulate.`);
       } else if (data.type === "frame") {
         show(data.png, data.readout);
+        Object.entries(data.values).forEach(([name, value]) => rows.get(name)?.follow(value));
         box.dataset.liveLastMs = String(Math.round(data.ms));
         busy = false;
         send();

@@ -3,7 +3,7 @@
 // else), builds one rocketlib explorer through host.py, and answers the page's messages:
 //   page -> worker: {type: "start", explorer}  then  {type: "set", values: {name: value}}
 //   worker -> page: {type: "status", text} | {type: "ready", controls, png, readout, timing}
-//                   | {type: "frame", png, readout, ms} | {type: "error", text}
+//                   | {type: "frame", png, readout, values, ms} | {type: "error", text}
 "use strict";
 
 const base = new URL("./", self.location.href); // .../_static/live/
@@ -57,7 +57,8 @@ async function start(explorer) {
 function set(values) {
   const ms = host.set(JSON.stringify(values));
   const png = host.image().toJs();
-  self.postMessage({ type: "frame", png, readout: host.readout(), ms }, [png.buffer]);
+  self.postMessage({ type: "frame", png, readout: host.readout(), values: JSON.parse(host.values()), ms },
+    [png.buffer]);
 }
 
 self.onmessage = async (event) => {
