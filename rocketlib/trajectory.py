@@ -18,9 +18,10 @@ A gravity turn starts vertical: gamma is held at 90 deg until the vehicle clears
 the pitchover altitude h_p, where it is set to the slightly smaller gamma_0;
 from then on gravity alone bends the path over.
 
-Two integrators are offered. ``"adaptive"`` is the converged solution: scipy's
-DOP853 with tight tolerances, the pitchover switch found as an event (not stepped
-over), and the maximum dynamic pressure located on the continuous solution.
+Two integrators are offered. ``"adaptive"`` is the converged solution: the DOP853
+method (:func:`rocketlib.integrators.dop853`, scipy's method in a lean form) with
+tight tolerances, the pitchover switch found as an event (not stepped over), and the
+maximum dynamic pressure located on the continuous solution.
 ``"rkf45"`` is the chapter's own Runge-Kutta-Fehlberg routine
 (:func:`rocketlib.rkf45`) with the maximum dynamic pressure taken at its output
 points, as the chapter's program did; it reproduces the printed table of
@@ -37,7 +38,6 @@ from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from rocketlib._validation import (
@@ -49,13 +49,16 @@ from rocketlib._validation import (
 )
 from rocketlib.atmosphere import density, mach_number
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
-from rocketlib.integrators import rkf45
+from rocketlib.integrators import dop853, rkf45
 
 _DEG = math.pi / 180
 _N_SAMPLES = 400
-_RTOL = 1e-9
+_RTOL = 1e-10
 # Absolute tolerances of (v [m/s], gamma [rad], x [m], h [m], drag loss, gravity loss [m/s]).
 _ATOL = (1e-6, 1e-9, 1e-3, 1e-3, 1e-6, 1e-6)
+# The altitude while still vertical, below the pitchover altitude (130 m): the turn is most
+# sensitive to the state at pitchover, so it is held to a nanometre.
+_ATOL_VERTICAL_H = 1e-9
 
 
 def _g(h):
@@ -381,84 +384,212 @@ def _simulate_rkf45(veh):
                    t_pitch, impact, "rkf45")
 
 
-def _event(function, direction, terminal=False):
-    function.direction = direction
-    function.terminal = terminal
-    return function
+@dataclass(frozen=True)
+class _Phase:
+    """One segment of a flight with constant thrust and mass flow (zero for a coast).
+
+    The mass is ``m_start - mdot (t - t_start)``. ``omega`` is the earth's spin rate about
+    the normal of the flight plane [rad/s] (0: the chapter's non-rotating earth); with it
+    the speed and flight-path angle are relative to the rotating earth and its atmosphere,
+    and the rates gain the centrifugal and Coriolis terms of a rotating frame.
+    """
+
+    t_start: float
+    t_end: float
+    m_start: float
+    thrust: float
+    mdot: float
+    drag_factor: float  # rho0 A C_D / 2 [kg/m]
+    omega: float = 0.0
+
+    def vertical_rates(self, t, y):
+        """Rates of (v, h, drag loss, gravity loss[, centrifugal gain]), gamma held at 90 deg."""
+        v, h = y[0], y[1]
+        m = self.m_start - self.mdot * (t - self.t_start)
+        a_drag = self.drag_factor * math.exp(-h / SCALE_HEIGHT) * v * v / m
+        g = G0 / (1 + h / R_EARTH) ** 2
+        if self.omega == 0.0:
+            return (self.thrust / m - a_drag - g, v, a_drag, g)
+        spin = self.omega * self.omega * (R_EARTH + h)
+        return (self.thrust / m - a_drag - g + spin, v, a_drag, g, spin)
+
+    def turn_rates(self, t, y):
+        """Rates of (v, gamma, x, h, drag loss, gravity loss[, centrifugal gain]).
+
+        Eqs. (13.6)-(13.8) and the loss integrands of (13.27); with ``omega`` the
+        rotating-frame terms ``omega^2 r sin(gamma)`` (along the path) and
+        ``2 omega v + omega^2 r cos(gamma)`` (across it) are added.
+        """
+        v, gamma, h = y[0], y[1], y[3]
+        m = self.m_start - self.mdot * (t - self.t_start)
+        a_drag = self.drag_factor * math.exp(-h / SCALE_HEIGHT) * v * v / m
+        r = R_EARTH + h
+        g = G0 / (1 + h / R_EARTH) ** 2
+        sin_g, cos_g = math.sin(gamma), math.cos(gamma)
+        if self.omega == 0.0:
+            return (self.thrust / m - a_drag - g * sin_g, -(g - v * v / r) * cos_g / v,
+                    R_EARTH / r * v * cos_g, v * sin_g, a_drag, g * sin_g)
+        w = self.omega
+        spin = w * w * r
+        return (self.thrust / m - a_drag - g * sin_g + spin * sin_g,
+                (-(g - v * v / r) * cos_g + 2 * w * v + spin * cos_g) / v,
+                R_EARTH / r * v * cos_g, v * sin_g, a_drag, g * sin_g, spin * sin_g)
+
+    def q_slope(self, t, y, vertical):
+        """A quantity with the sign of dq/dt, q = rho v^2/2, rho = rho0 exp(-h/h0)."""
+        if vertical:
+            rates = self.vertical_rates(t, y)
+            return 2 * rates[0] - y[0] * rates[1] / SCALE_HEIGHT
+        rates = self.turn_rates(t, y)
+        return 2 * rates[0] - y[0] * rates[3] / SCALE_HEIGHT
 
 
-def _peak_q(veh, piece, t_lo, t_hi, gamma_index):
-    """Where q peaks on the continuous solution ``piece`` within [t_lo, t_hi] [s]."""
+@dataclass(frozen=True)
+class _Segment:
+    """A piece of the flight integrated in one go: its phase, mode and continuous solution."""
+
+    phase: int
+    vertical: bool
+    t0: float
+    t1: float
+    solution: object
+
+
+@dataclass(frozen=True)
+class _Flight:
+    """What :func:`_fly` returns: the segments, the pitchover, impact and phase-end states."""
+
+    segments: tuple
+    pitchover_time: float | None
+    impact_time: float | None
+    phase_ends: tuple  # (t, state in turn layout) at the end of each phase flown
+
+
+def _vertical_to_turn(y, gamma0):
+    """(v, h, losses...) with gamma = 90 deg -> (v, gamma, x, h, losses...)."""
+    return [y[0], gamma0, 0.0, y[1], *y[2:]]
+
+
+def _fly(phases, pitchover_altitude, gamma0):
+    """Integrate a flight through consecutive phases with :func:`rocketlib.integrators.dop853`.
+
+    Vertical until the pitchover altitude (an event), then the gravity turn; the flight
+    ends at the end of the last phase or where it hits the ground (an event). This is the
+    one integration behind both :func:`simulate_gravity_turn` and :func:`simulate_ascent`.
+    """
+    rotating = phases[0].omega != 0.0
+    extra = (_ATOL[4],) if rotating else ()
+    atol_vertical = (_ATOL[0], _ATOL_VERTICAL_H, _ATOL[4], _ATOL[5], *extra)
+    atol_turn = (*_ATOL, *extra)
+    state = [0.0, 0.0, 0.0, 0.0, *([0.0] * len(extra))]
+    vertical = True
+    t_pitch = impact = None
+    # From rest the first step would start at 1e-4 s and take several steps to grow: begin
+    # instead at a quarter of the drag-free time to the pitchover altitude.
+    first = phases[0]
+    accel = first.thrust / first.m_start - G0
+    step = 0.25 * math.sqrt(2 * pitchover_altitude / accel) if accel > 0 else None
+    segments, ends = [], []
+
+    def above_pitchover(t, y):
+        return y[1] - pitchover_altitude
+
+    def ground_vertical(t, y):
+        return y[1]
+
+    def ground_turn(t, y):
+        return y[3]
+
+    for index, phase in enumerate(phases):
+        t = phase.t_start
+        while t < phase.t_end and impact is None:
+            if vertical:
+                sol = dop853(phase.vertical_rates, (t, phase.t_end), state, rtol=_RTOL,
+                             atol=atol_vertical, first_step=step,
+                             events=((above_pitchover, 1), (ground_vertical, -1)))
+            else:
+                try:
+                    sol = dop853(phase.turn_rates, (t, phase.t_end), state, rtol=_RTOL,
+                                 atol=atol_turn, first_step=step, events=((ground_turn, -1),))
+                except (ValueError, ZeroDivisionError):
+                    sol = None
+                if sol is None or min(s[4][0] for s in sol._steps) <= 0:
+                    raise InfeasibleDesignError(
+                        f"the vehicle lost all its speed before burnout (t = {t:.1f} s); "
+                        "pitchover_angle_deg is too small for this thrust"
+                    )
+            segments.append(_Segment(index, vertical, t, sol.t_end, sol))
+            step = sol.last_step
+            t, state = sol.t_end, sol.y_end.tolist()
+            if vertical and sol.event == 0:
+                t_pitch, vertical = t, False
+                state = _vertical_to_turn(state, gamma0)
+            elif sol.event is not None:
+                impact = t
+                state[1 if vertical else 3] = 0.0
+        ends.append((t, _vertical_to_turn(state, math.pi / 2) if vertical else list(state)))
+        if impact is not None:
+            break
+    return _Flight(tuple(segments), t_pitch, impact, tuple(ends))
+
+
+def _sample(flight, times):
+    """The states (turn layout, gamma in rad) at the given times, shape (n, len(times))."""
+    n = len(flight.phase_ends[0][1])
+    out = np.empty((n, times.size))
+    done = np.zeros(times.size, dtype=bool)
+    for seg in flight.segments:
+        mask = ~done & (times >= seg.t0) & (times <= seg.t1)
+        if not mask.any():
+            continue
+        y = seg.solution(times[mask])
+        if seg.vertical:
+            out[0, mask], out[3, mask] = y[0], y[1]
+            out[1, mask], out[2, mask] = math.pi / 2, 0.0
+            out[4:, mask] = y[2:]
+        else:
+            out[:, mask] = y
+        done |= mask
+    return out
+
+
+def _peak_q(phase, seg, t_lo, t_hi):
+    """Where q peaks on the continuous solution of ``seg`` within [t_lo, t_hi] [s]."""
 
     def slope(t):
-        y = piece(t)
-        gamma = math.pi / 2 if gamma_index is None else y[gamma_index]
-        return veh.q_slope(t, y[0], gamma, y[-3])
+        return phase.q_slope(t, seg.solution(t).tolist(), seg.vertical)
 
     if slope(t_lo) > 0 > slope(t_hi):
         return brentq(slope, t_lo, t_hi, xtol=1e-9, rtol=1e-12)
     return t_lo if slope(t_lo) <= 0 else t_hi
 
 
-def _simulate_adaptive(veh):
-    """Two phases, each integrated with DOP853; events for pitchover and impact."""
-    t_bo = veh.burn_time
-
-    # Phase 1: vertical until the pitchover altitude (or burnout, if never reached).
-    def reach_pitchover(t, y):
-        return y[1] - veh.pitchover_altitude
-
-    vertical = solve_ivp(
-        veh.vertical_rates, (0.0, t_bo), [0.0, 0.0, 0.0, 0.0], method="DOP853",
-        rtol=_RTOL, atol=[_ATOL[0], _ATOL[3], _ATOL[4], _ATOL[5]], dense_output=True,
-        events=[_event(reach_pitchover, 1, terminal=True)],
-    )
-    t_pitch = float(vertical.t[-1])
-    v_p, h_p, drag_p, grav_p = vertical.y[:, -1]
-
-    turn = None
-    impact = None
-    if t_pitch < t_bo:
-        def hit_ground(t, y):
-            return y[3]
-
-        turn = solve_ivp(
-            veh.turn_rates, (t_pitch, t_bo), [v_p, veh.gamma0, 0.0, h_p, drag_p, grav_p],
-            method="DOP853", rtol=_RTOL, atol=_ATOL, dense_output=True,
-            events=[_event(hit_ground, -1, terminal=True)],
-        )
-        if not turn.success or np.min(turn.y[0]) <= 0:
-            raise InfeasibleDesignError(
-                f"the vehicle lost all its speed before burnout (t = {turn.t[-1]:.1f} s); "
-                "pitchover_angle_deg is too small for this thrust"
-            )
-        if turn.status == 1:
-            impact = float(turn.t[-1])
-
-    t_end = impact if impact is not None else t_bo
-    t = np.union1d(np.linspace(0.0, t_end, _N_SAMPLES), [t_pitch] if t_pitch < t_end else [])
-    first = t <= t_pitch
-    v, h = np.empty_like(t), np.empty_like(t)
-    gamma, x = np.full_like(t, math.pi / 2), np.zeros_like(t)
-    drag_loss, grav_loss = np.empty_like(t), np.empty_like(t)
-    v[first], h[first], drag_loss[first], grav_loss[first] = vertical.sol(t[first])
-    if turn is not None:
-        rest = ~first
-        v[rest], gamma[rest], x[rest], h[rest], drag_loss[rest], grav_loss[rest] = turn.sol(t[rest])
-    if impact is not None:
-        h[-1] = 0.0
-    # Refine the sampled maximum of q on the continuous solution of its phase.
+def _max_q_point(flight, phases, t, v, h):
+    """(t, v, h) at the maximum of q: the sampled maximum refined on its segment."""
     q = dynamic_pressure(v, h)
     k = int(np.argmax(q))
-    t_lo, t_hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
-    if t[k] <= t_pitch:
-        tq = _peak_q(veh, vertical.sol, t_lo, min(t_hi, t_pitch), None)
-        vq, hq = vertical.sol(tq)[:2]
-    else:
-        tq = _peak_q(veh, turn.sol, max(t_lo, t_pitch), t_hi, 1)
-        vq, hq = turn.sol(tq)[[0, 3]]
-    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, (tq, vq, hq), t_pitch, impact,
-                   "adaptive")
+    seg = next(s for s in flight.segments if s.t0 <= t[k] <= s.t1)
+    t_lo, t_hi = max(t[max(k - 1, 0)], seg.t0), min(t[min(k + 1, t.size - 1)], seg.t1)
+    tq = _peak_q(phases[seg.phase], seg, t_lo, t_hi)
+    y = seg.solution(tq)
+    vq, hq = (y[0], y[1]) if seg.vertical else (y[0], y[3])
+    return q, (tq, vq, hq)
+
+
+def _simulate_adaptive(veh):
+    """One burn phase flown by :func:`_fly`; events for pitchover and impact."""
+    phase = _Phase(t_start=0.0, t_end=veh.burn_time, m_start=veh.m0, thrust=veh.thrust,
+                   mdot=veh.mdot, drag_factor=veh.drag_factor)
+    flight = _fly((phase,), veh.pitchover_altitude, veh.gamma0)
+    t_end = flight.phase_ends[-1][0]
+    t_pitch = flight.pitchover_time if flight.pitchover_time is not None else t_end
+    t = np.union1d(np.linspace(0.0, t_end, _N_SAMPLES), [t_pitch] if t_pitch < t_end else [])
+    v, gamma, x, h, drag_loss, grav_loss = _sample(flight, t)
+    if flight.impact_time is not None:
+        h[-1] = 0.0
+    q, max_q_point = _max_q_point(flight, (phase,), t, v, h)
+    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch,
+                   flight.impact_time, "adaptive")
 
 
 def simulate_gravity_turn(

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 G0, R_E, RHO0, H0 = 9.81, 6378e3, 1.225, 7.5e3
+RTOL, ATOL = 1e-12, 1e-9
 
 
 def reference_gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficient=0.5,
@@ -43,7 +44,7 @@ def reference_gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficie
         return math.hypot(s[0], s[1]) - R_E - pitchover_altitude
 
     altitude.terminal, altitude.direction = True, 1
-    tol = dict(method="DOP853", rtol=1e-12, atol=1e-9)
+    tol = dict(method="DOP853", rtol=RTOL, atol=ATOL)
     up = solve_ivp(rates, (0, t_bo), [0.0, R_E, 0.0, 0.0, 0.0, 0.0], events=altitude,
                    dense_output=True, **tol)
     s = up.y[:, -1]
