@@ -150,6 +150,41 @@ def _burn(m_i, m_f, mdot, c, t_i, v_i, h_i):
     return t_i + tau, v_bo, h_bo, t_apogee, h_apogee
 
 
+def _burn_speed(s, m_i, mdot, c, v_i):
+    """Speed s seconds into a vertical constant-g0 burn, Example 13.1 Eq. (c) plus v_i."""
+    return v_i + c * math.log(m_i / (m_i - mdot * s)) - G0 * s
+
+
+def _burn_altitude(s, m_i, mdot, c, v_i, h_i):
+    """Altitude s seconds into that burn, Example 13.1 Eq. (d) plus v_i s and h_i."""
+    m = m_i - mdot * s
+    return h_i + v_i * s + c / mdot * (m * math.log(m / m_i) + mdot * s) - 0.5 * G0 * s**2
+
+
+def _burn_turning_points(m_i, m_f, mdot, c, v_i):
+    """Where the speed of a burn passes through zero: [(s, rising)], s from ignition [s].
+
+    The acceleration c mdot/m - g0 grows as the mass falls, so the speed is convex in time
+    and has at most two zeros: one where it turns from climbing to falling (``rising`` False,
+    a highest point: only when thrust is below weight there) and one where it turns from
+    falling to climbing (``rising`` True, a lowest point).
+    """
+    tau = (m_i - m_f) / mdot
+    m_even = c * mdot / G0  # thrust equals weight at this mass
+    s_min = min(max((m_i - m_even) / mdot, 0.0), tau)  # where the speed is least
+
+    def speed(s):
+        return _burn_speed(s, m_i, mdot, c, v_i)
+
+    v_min, v_end = speed(s_min), speed(tau)
+    points = []
+    if v_min < 0 < v_i:
+        points.append((brentq(speed, 0.0, s_min, xtol=1e-12), False))
+    if v_min < 0 < v_end:
+        points.append((brentq(speed, s_min, tau, xtol=1e-12), True))
+    return points
+
+
 @dataclass(frozen=True)
 class SoundingRocketResult:
     """Flight of a drag-free single-stage sounding rocket under constant gravity (Example 13.1).
@@ -366,6 +401,13 @@ def staged_sounding_rocket(stages, payload_mass, coast_times=()):
     ignites while falling (negative speed); that is allowed, and the highest
     point of the flight may then be reached during that coast.
 
+    An upper stage may have a thrust at or below the weight it ignites with: the
+    formulas hold for any thrust, and a vehicle that is already climbing still
+    gains height while it slows. The highest point of the flight may then fall
+    within that burn, and is found there. Only stage 1 must out-pull its weight,
+    because it starts on the ground, which the model does not contain (with
+    thrust <= weight the formulas would sink the vehicle into the earth).
+
     Parameters
     ----------
     stages : sequence of SoundingStage
@@ -386,10 +428,10 @@ def staged_sounding_rocket(stages, payload_mass, coast_times=()):
     Raises
     ------
     ValueError
-        For invalid input; if a stage's thrust does not exceed the weight of
-        the vehicle at its ignition (naming ``stages[i].mdot`` and the minimum);
-        or if the vehicle falls back to the ground before the last burnout
-        (naming ``coast_times``).
+        For invalid input; if the thrust of stage 1 does not exceed the liftoff
+        weight (naming ``stages[0].mdot`` and the minimum); or if the vehicle
+        falls back to the ground before the last burnout, in a coast or in a
+        burn too weak to stop the fall (naming ``coast_times``).
     """
     if isinstance(stages, SoundingStage) or not isinstance(stages, Sequence) or not stages:
         raise ValueError(f"stages must be a non-empty sequence of SoundingStage, got {stages!r}")
@@ -411,22 +453,18 @@ def staged_sounding_rocket(stages, payload_mass, coast_times=()):
         m_i = stage.loaded_mass + above[i]
         m_f = m_i - stage.propellant_mass
         c = exhaust_velocity(stage.isp)
-        _require_thrust_above_weight(f"stages[{i}].mdot", stage.mdot, m_i, c, liftoff=i == 0)
+        if i == 0:
+            # On the pad the vehicle rests on the ground, which the model does not have: with
+            # thrust <= weight the formulas would sink it below the surface.
+            _require_thrust_above_weight("stages[0].mdot", stage.mdot, m_i, c, liftoff=True)
         ignition.append((t, h, v))
         t_bo, v_bo, h_bo, t_apogee, h_apogee = _burn(m_i, m_f, stage.mdot, c, t, v, h)
-        # Thrust exceeds weight, so the acceleration is positive throughout the burn and
-        # h(t) is convex: its lowest point is where v = 0 if the burn starts falling.
-        if v < 0 < v_bo:
-
-            def speed(s, m_i=m_i, c=c, v_i=v, mdot=stage.mdot):
-                return v_i + c * math.log(m_i / (m_i - mdot * s)) - G0 * s
-
-            s = brentq(speed, 0.0, t_bo - t, xtol=1e-12)
-            m = m_i - stage.mdot * s
-            h_low = h + v * s + c / stage.mdot * (m * math.log(m / m_i) + stage.mdot * s)
-            h_low -= 0.5 * G0 * s**2  # Example 13.1, Eq. (d), with v_i, h_i added
-            if h_low < 0:
+        for s, rising in _burn_turning_points(m_i, m_f, stage.mdot, c, v):
+            h_s = _burn_altitude(s, m_i, stage.mdot, c, v, h)
+            if rising and h_s < 0:  # the lowest point of the burn, below ground
                 raise _ground_error(coasts, f"during the burn of stage {i + 1}")
+            if not rising:  # a stage too weak to hold the climb: the path tops out mid-burn
+                peaks.append((h_s, t + s))
         if h_bo < 0:
             raise _ground_error(coasts, f"during the burn of stage {i + 1}")
         burnout.append((t_bo, h_bo, v_bo))

@@ -464,12 +464,6 @@ def test_staged_result_arrays_and_summary():
     assert "apogee" in r.summary() and r.summary().count("\n") == 3
 
 
-def test_upper_stage_thrust_below_weight_names_the_stage():
-    weak = dataclasses.replace(TWO_STAGE[1], mdot=0.1)
-    with pytest.raises(ValueError, match=r"stages\[1\]\.mdot must be >"):
-        staged_sounding_rocket([TWO_STAGE[0], weak], 0.0, [3.0])
-
-
 def test_first_stage_thrust_below_weight_names_the_stage():
     # liftoff weight = thrust at mdot = m0 / Isp = 249.5 kg / 300 s = 0.831667 kg/s
     weak = dataclasses.replace(TWO_STAGE[0], mdot=0.83)
