@@ -50,15 +50,21 @@ from rocketlib.thrust import (
     thrust,
 )
 from rocketlib.trajectory import (
+    AscentResult,
+    AscentStage,
     GravityTurnResult,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
     simulate_gravity_turn,
 )
 
 __all__ = [
+    "AscentResult",
+    "AscentStage",
     "ATM",
     "G0",
     "MU_EARTH",
@@ -95,11 +101,13 @@ __all__ = [
     "payload_for_delta_v",
     "payload_ratio",
     "pitchover_angle_for",
+    "pitchover_angle_for_ascent",
     "pressure",
     "propellant_fraction",
     "restricted_staging",
     "rkf45",
     "round_trip_vehicle",
+    "simulate_ascent",
     "simulate_gravity_turn",
     "sounding_rocket",
     "specific_impulse",

@@ -567,15 +567,23 @@ class Stage:
         Empty mass m_E, dropped when the stage burns out, > 0 [kg].
     isp : float
         Specific impulse, > 0 [s].
+    thrust : float or None, optional
+        Constant thrust of the stage, > 0 [N]; it sets the mass flow T/(Isp g0)
+        and so the burn time. Only a flown ascent needs it
+        (:func:`rocketlib.simulate_ascent`); None (the default) for the
+        field-free sizing of 13.5-13.6.
     """
 
     propellant_mass: float
     empty_mass: float
     isp: float
+    thrust: float | None = None
 
     def __post_init__(self):
         for name in ("propellant_mass", "empty_mass", "isp"):
             object.__setattr__(self, name, require_positive(name, getattr(self, name)))
+        if self.thrust is not None:
+            object.__setattr__(self, "thrust", require_positive("thrust", self.thrust))
 
 
 def _validated_stages(stages):
