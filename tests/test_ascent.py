@@ -78,7 +78,7 @@ def _vertical_flight(stages, payload, coast):
 def test_weak_upper_stage_still_climbs():
     # Issue 9, defect 8: the weak stage ignites while climbing and is flown, not rejected; it
     # slows the fall of the speed, so the vehicle tops out higher than with a dead stage 2.
-    r = staged_sounding_rocket([STRONG, WEAK], 0.0, [2.0])
+    r = staged_sounding_rocket([STRONG, WEAK], payload_mass=0.0, coast_times=[2.0])
     assert r.ignition_speeds[1] > 0
     h_max, t_max = _vertical_flight([STRONG, WEAK], 0.0, 2.0)
     assert r.max_altitude == pytest.approx(h_max, rel=1e-9)
@@ -93,7 +93,7 @@ def test_weak_upper_stage_tops_out_during_its_burn():
     # cannot hold the climb, so the highest point of the flight lies inside the burn, not at a
     # burnout or an apogee, and the vehicle is falling at burnout.
     short = SoundingStage(propellant_mass=20.0, empty_mass=80.0, isp=300.0, mdot=0.25)
-    r = staged_sounding_rocket([STRONG, short], 0.0, [145.0])
+    r = staged_sounding_rocket([STRONG, short], payload_mass=0.0, coast_times=[145.0])
     assert 0 < r.ignition_speeds[1] < 150
     assert r.ignition_times[1] < r.max_altitude_time < r.burnout_times[1]
     h_max, t_max = _vertical_flight([STRONG, short], 0.0, 145.0)
@@ -106,10 +106,10 @@ def test_weak_upper_stage_that_falls_to_the_ground_is_an_error():
     # After a 300 s coast the vehicle falls at about 1.4 km/s some 62 km up; the weak stage
     # cannot stop it before the ground.
     with pytest.raises(ValueError, match="coast_times .* during the burn of stage 2"):
-        staged_sounding_rocket([STRONG, WEAK], 0.0, [300.0])
+        staged_sounding_rocket([STRONG, WEAK], payload_mass=0.0, coast_times=[300.0])
 
 
 def test_first_stage_must_still_lift_off():
     # On the pad the model has no ground to stand on: stage 1 must out-pull its weight.
     with pytest.raises(ValueError, match=r"stages\[0\]\.mdot must be > .*lift off"):
-        staged_sounding_rocket([WEAK, STRONG], 0.0, [2.0])
+        staged_sounding_rocket([WEAK, STRONG], payload_mass=0.0, coast_times=[2.0])
