@@ -1,12 +1,27 @@
 """Beyond the chapter: staged flight, the ascent to orbit, and the integrator behind it."""
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
+from ascent_reference import reference_ascent
 from scipy.integrate import solve_ivp
 
-from rocketlib import G0, SoundingStage, staged_sounding_rocket
+from rocketlib import (
+    G0,
+    MU_EARTH,
+    R_EARTH,
+    SoundingStage,
+    Stage,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
+    simulate_gravity_turn,
+    staged_delta_v,
+    staged_sounding_rocket,
+    surface_rotation_speed,
+)
+from rocketlib.examples import EXAMPLE_13_3, PROBLEM_13_2
 from rocketlib.integrators import dop853
 
 # --- The integrator -------------------------------------------------------------------------
@@ -113,3 +128,145 @@ def test_first_stage_must_still_lift_off():
     # On the pad the model has no ground to stand on: stage 1 must out-pull its weight.
     with pytest.raises(ValueError, match=r"stages\[0\]\.mdot must be > .*lift off"):
         staged_sounding_rocket([WEAK, STRONG], payload_mass=0.0, coast_times=[2.0])
+
+
+# --- simulate_ascent ----------------------------------------------------------------------------
+
+# Problem 13.2's two stages with thrusts of our choosing (the problem gives none): liftoff
+# T/W 1.4 as in Example 13.3, second-stage T/W 1.2 at its ignition; an 8 m diameter.
+_M_PL = 114e3
+_M0 = _M_PL + sum(s.propellant_mass + s.empty_mass for s in PROBLEM_13_2.stages)
+_M2 = _M_PL + PROBLEM_13_2.stages[1].propellant_mass + PROBLEM_13_2.stages[1].empty_mass
+TWO_STAGES = (
+    dataclasses.replace(PROBLEM_13_2.stages[0], thrust=1.4 * _M0 * G0),
+    dataclasses.replace(PROBLEM_13_2.stages[1], thrust=1.2 * _M2 * G0),
+)
+FLIGHT = dict(diameter=8.0, coast_times=[4.0])
+KEYS = ("burnout_time", "burnout_speed", "burnout_gamma_deg", "burnout_altitude",
+        "burnout_downrange", "drag_loss", "gravity_loss")
+
+
+def _as_tuples(stages):
+    return [(s.propellant_mass, s.empty_mass, s.isp, s.thrust) for s in stages]
+
+
+@pytest.mark.parametrize("latitude", [None, 0.0, PROBLEM_13_2.latitude_deg])
+def test_two_stage_ascent_matches_the_independent_cartesian_reference(latitude):
+    # Every stage's burnout state and losses against Newton's law integrated in an inertial
+    # Cartesian frame with the air turning with the earth (tests/ascent_reference.py).
+    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=latitude)
+    ref = reference_ascent(_as_tuples(TWO_STAGES), _M_PL, **FLIGHT, launch_latitude_deg=latitude)
+    assert len(r.stages) == len(ref) == 2
+    for ours, theirs in zip(r.stages, ref, strict=True):
+        for key in KEYS:
+            assert getattr(ours, key) == pytest.approx(theirs[key], rel=1e-6), key
+    assert r.burnout_inertial_speed == pytest.approx(ref[-1]["inertial_speed"], rel=1e-7)
+    assert r.burnout_inertial_gamma_deg == pytest.approx(ref[-1]["inertial_gamma_deg"], rel=1e-6)
+    assert r.separation_times == (pytest.approx(ref[0]["burnout_time"], rel=1e-12),)
+
+
+def test_one_stage_without_rotation_is_simulate_gravity_turn():
+    # Example 13.3's vehicle as a one-stage ascent: the same flight to 1e-9 relative.
+    v = EXAMPLE_13_3
+    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
+                  isp=v.isp, thrust=v.thrust)
+    r = simulate_ascent([stage], 0.0, diameter=v.diameter)
+    g = simulate_gravity_turn(v.m0, thrust=v.thrust, isp=v.isp, mass_ratio=v.mass_ratio,
+                              diameter=v.diameter)
+    for key in (*KEYS, "max_q", "max_q_time", "max_q_altitude", "pitchover_time"):
+        assert getattr(r, key) == pytest.approx(getattr(g, key), rel=1e-9), key
+    for key in ("t", "speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure"):
+        assert getattr(r, key) == pytest.approx(getattr(g, key), rel=1e-9, abs=1e-9), key
+    assert r.rotation_gain == 0.0 and r.burnout_inertial_speed == r.burnout_speed
+
+
+@pytest.mark.parametrize("latitude", [None, PROBLEM_13_2.latitude_deg])
+def test_delta_v_budget_closes(latitude):
+    # sum c ln n = v_inertial + drag loss + gravity loss - rotation gain, Eqs. (13.26), (13.80)
+    # extended by the rotating-frame term; and the ideal speed gain is the field-free one.
+    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=latitude)
+    closed = r.burnout_inertial_speed + r.drag_loss + r.gravity_loss - r.rotation_gain
+    assert r.ideal_delta_v == pytest.approx(closed, rel=1e-9)
+    assert r.ideal_delta_v == pytest.approx(
+        staged_delta_v([Stage(s.propellant_mass, s.empty_mass, s.isp) for s in TWO_STAGES],
+                       payload_mass=_M_PL), rel=1e-12)
+    assert math.fsum(s.drag_loss for s in r.stages) == pytest.approx(r.drag_loss, rel=1e-12)
+
+
+def test_targeted_ascent_burns_out_horizontal_and_is_compared_with_circular_speed():
+    lat = PROBLEM_13_2.latitude_deg
+    gamma0 = pitchover_angle_for_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=lat)
+    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=lat,
+                        pitchover_angle_deg=gamma0)
+    ref = reference_ascent(_as_tuples(TWO_STAGES), _M_PL, **FLIGHT, launch_latitude_deg=lat,
+                           pitchover_angle_deg=gamma0)[-1]
+    assert abs(ref["inertial_gamma_deg"]) < 1e-5  # horizontal in space, independently
+    v_c = math.sqrt(MU_EARTH / (R_EARTH + ref["burnout_altitude"]))
+    assert r.circular_speed == pytest.approx(v_c, rel=1e-9)
+    assert r.orbit_speed_margin == pytest.approx(ref["inertial_speed"] - v_c, abs=1e-2)
+    assert r.in_orbit == (ref["inertial_speed"] >= v_c)
+    # Burning out horizontal, the vehicle keeps nearly all of the ground's eastward speed,
+    # omega R_E cos(phi) = 408 m/s, as the chapter's budget credits it (a little more: the
+    # ground's speed grows with the radius, and the centrifugal term adds along the way).
+    v_rot = surface_rotation_speed(lat)
+    assert v_rot < r.rotation_gain < 1.1 * v_rot
+    assert "circular" in r.summary()
+
+
+def test_example_13_3_alone_cannot_reach_orbit():
+    # One stage with Example 13.3's mass ratio 7 and Isp 390 s has c ln n = 3826 ln 7 =
+    # 7.44 km/s of ideal speed, less than the circular speed below about 800 km (7.46 km/s
+    # there), so even before any loss it is short by v_c(h_bo) - c ln n.
+    v = EXAMPLE_13_3
+    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
+                  isp=v.isp, thrust=v.thrust)
+    gamma0 = pitchover_angle_for_ascent([stage], 0.0, diameter=v.diameter)
+    r = simulate_ascent([stage], 0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
+    assert r.burnout_gamma_deg == pytest.approx(0.0, abs=1e-7)
+    assert r.burnout_altitude < 800e3
+    ideal = v.isp * G0 * math.log(v.mass_ratio)
+    assert r.orbit_speed_margin < ideal - math.sqrt(MU_EARTH / (R_EARTH + r.burnout_altitude)) < 0
+    assert not r.in_orbit
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (dict(stages=[Stage(1e5, 1e4, 300.0)]), r"stages\[0\]\.thrust must be given"),
+        (dict(stages=TWO_STAGES[0]), "stages must be a non-empty sequence of Stage"),
+        (dict(stages=[]), "stages must be a non-empty sequence of Stage"),
+        (dict(stages=[TWO_STAGES[0], (1, 2, 3)]), r"stages\[1\] must be a Stage"),
+        (dict(stages=[dataclasses.replace(TWO_STAGES[0], thrust=1e6), TWO_STAGES[1]]),
+         r"stages\[0\]\.thrust must exceed the liftoff weight"),
+        (dict(payload_mass=-1.0), "payload_mass must be >= 0"),
+        (dict(diameter=0.0), "diameter must be > 0"),
+        (dict(drag_coefficient=-0.5), "drag_coefficient must be >= 0"),
+        (dict(pitchover_altitude=0.0), "pitchover_altitude must be > 0"),
+        (dict(pitchover_angle_deg=95.0), r"pitchover_angle_deg must be in \(0, 90\]"),
+        (dict(coast_times=[1.0, 2.0]), "coast_times must have 1 entries"),
+        (dict(coast_times=[-1.0]), r"coast_times\[0\] must be >= 0"),
+        (dict(coast_times="4"), "coast_times must be a sequence"),
+        (dict(launch_latitude_deg=91.0), r"launch_latitude_deg must be in \[-90, 90\]"),
+    ],
+)
+def test_simulate_ascent_bad_input(change, message):
+    args = {**dict(stages=TWO_STAGES, payload_mass=_M_PL, **FLIGHT), **change}
+    stages, payload = args.pop("stages"), args.pop("payload_mass")
+    with pytest.raises(ValueError, match=message):
+        simulate_ascent(stages, payload, **args)
+
+
+def test_stage_thrust_field():
+    assert Stage(1.0, 1.0, 300.0).thrust is None
+    assert Stage(1.0, 1.0, 300.0, thrust=5.0).thrust == 5.0
+    with pytest.raises(ValueError, match="thrust must be > 0"):
+        Stage(1.0, 1.0, 300.0, thrust=0.0)
+    with pytest.raises(ValueError, match="thrust must be finite"):
+        Stage(1.0, 1.0, 300.0, thrust=math.inf)
+
+
+def test_pitchover_angle_for_ascent_bad_input():
+    with pytest.raises(ValueError, match="do not pass it"):
+        pitchover_angle_for_ascent(TWO_STAGES, _M_PL, pitchover_angle_deg=89.0, **FLIGHT)
+    with pytest.raises(ValueError, match="burnout_gamma_deg must be in"):
+        pitchover_angle_for_ascent(TWO_STAGES, _M_PL, burnout_gamma_deg=90.0, **FLIGHT)
