@@ -53,6 +53,8 @@ from rocketlib.trajectory import (
     AscentResult,
     AscentStage,
     GravityTurnResult,
+    OrbitSizingResult,
+    OrbitSizingStep,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
@@ -60,6 +62,7 @@ from rocketlib.trajectory import (
     pitchover_angle_for_ascent,
     simulate_ascent,
     simulate_gravity_turn,
+    size_for_orbit,
 )
 
 __all__ = [
@@ -76,6 +79,8 @@ __all__ = [
     "GravityTurnResult",
     "InfeasibleDesignError",
     "OptimalStagingResult",
+    "OrbitSizingResult",
+    "OrbitSizingStep",
     "RestrictedStagingResult",
     "RoundTripResult",
     "SoundingRocketResult",
@@ -109,6 +114,7 @@ __all__ = [
     "round_trip_vehicle",
     "simulate_ascent",
     "simulate_gravity_turn",
+    "size_for_orbit",
     "sounding_rocket",
     "specific_impulse",
     "speed_of_sound",

@@ -14,14 +14,16 @@ from rocketlib import (
     R_EARTH,
     SoundingStage,
     Stage,
+    circular_orbit_speed,
     pitchover_angle_for_ascent,
     simulate_ascent,
     simulate_gravity_turn,
+    size_for_orbit,
     staged_delta_v,
     staged_sounding_rocket,
     surface_rotation_speed,
 )
-from rocketlib.examples import EXAMPLE_13_3, PROBLEM_13_2
+from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_7, PROBLEM_13_2
 from rocketlib.integrators import dop853
 
 # --- The integrator -------------------------------------------------------------------------
@@ -270,3 +272,52 @@ def test_pitchover_angle_for_ascent_bad_input():
         pitchover_angle_for_ascent(TWO_STAGES, _M_PL, pitchover_angle_deg=89.0, **FLIGHT)
     with pytest.raises(ValueError, match="burnout_gamma_deg must be in"):
         pitchover_angle_for_ascent(TWO_STAGES, _M_PL, burnout_gamma_deg=90.0, **FLIGHT)
+
+
+def test_size_for_orbit_closes_the_loop_for_example_13_7():
+    # Example 13.7's stage technology (Isp 400/350/300 s, eps 0.10/0.15/0.20, 5 t payload),
+    # sized first by Problem 13.2's budget (300 km, 28.5 deg, 2 km/s of losses), then by what
+    # its flights cost, until a horizontal burnout at circular speed.
+    e, p = EXAMPLE_13_7, PROBLEM_13_2
+    sizing = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
+                            payload_mass=e.payload_mass, thrust_to_weight=[1.4, 1.0, 0.8],
+                            diameter=3.0, launch_latitude_deg=p.latitude_deg,
+                            orbit_altitude=p.orbit_altitude, assumed_losses=p.losses)
+    assert sizing.converged and 2 <= len(sizing.steps) <= 12
+    first = sizing.steps[0]
+    assert first.required_delta_v == pytest.approx(
+        circular_orbit_speed(300e3) - surface_rotation_speed(28.5) + 2e3, rel=1e-12)
+    for step, after in zip(sizing.steps, sizing.steps[1:], strict=False):
+        # each stack gives exactly the speed it was sized for, Eq. (13.86) ...
+        stages = [Stage(s.propellant_mass, s.empty_mass, s.isp) for s in step.stages]
+        assert staged_delta_v(stages, payload_mass=e.payload_mass) == pytest.approx(
+            step.required_delta_v, rel=1e-9)
+        # ... and the next is sized for the shortfall (or excess) of its flight (to the
+        # closure of the flight's Delta-v budget, test_delta_v_budget_closes)
+        assert after.required_delta_v == pytest.approx(
+            step.required_delta_v - step.ascent.orbit_speed_margin, rel=1e-9)
+    final = sizing.final.ascent
+    assert abs(final.orbit_speed_margin) <= 1.0
+    assert abs(final.burnout_inertial_gamma_deg) < 1e-6
+    # thrusts kept at the given thrust-to-weight of each stage's ignition mass
+    for s, tw, m0 in zip(sizing.final.stages, (1.4, 1.0, 0.8),
+                         sizing.final.design.initial_masses, strict=True):
+        assert s.thrust == pytest.approx(tw * m0 * G0, rel=1e-12)
+    assert "v - v_circ" in sizing.summary()
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (dict(thrust_to_weight=[1.4, 1.0]), "thrust_to_weight must have one entry per stage"),
+        (dict(thrust_to_weight=[1.0, 1.0, 1.0]), r"thrust_to_weight\[0\] must be > 1"),
+        (dict(thrust_to_weight=[1.4, 0.0, 1.0]), r"thrust_to_weight\[1\] must be > 0"),
+        (dict(tolerance=0.0), "tolerance must be > 0"),
+    ],
+)
+def test_size_for_orbit_bad_input(change, message):
+    e = EXAMPLE_13_7
+    args = {**dict(structural_ratio=e.structural_ratio, payload_mass=e.payload_mass,
+                   thrust_to_weight=[1.4, 1.0, 0.8], diameter=3.0), **change}
+    with pytest.raises(ValueError, match=message):
+        size_for_orbit(e.isp, **args)
