@@ -39,6 +39,7 @@ from rocketlib._validation import require_real
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
     EXAMPLE_13_3,
+    EXAMPLE_13_7,
     PROBLEM_13_1,
     PROBLEM_13_2,
     PROBLEM_13_3,
@@ -55,6 +56,7 @@ from rocketlib.performance import (
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
+    Stage,
     burnout_velocity_limit,
     optimal_staging,
     payload_for_delta_v,
@@ -66,7 +68,10 @@ from rocketlib.trajectory import (
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
     simulate_gravity_turn,
+    size_for_orbit,
 )
 
 __all__ = [
@@ -153,7 +158,8 @@ class Exercise:
     Attributes
     ----------
     id : str
-        ``"P13.n"`` (the chapter's problems) or ``"E13.s.k"`` (ours).
+        ``"P13.n"`` (the chapter's problems), ``"E13.s.k"`` (ours), or ``"EO.k"`` (ours, for
+        the page beyond the chapter, "To orbit", section ``"orbit"``).
     section : str
         The chapter section it belongs to, e.g. ``"13.5"``.
     title : str
@@ -430,6 +436,33 @@ def _e13_6_3():
     top = max(found, key=lambda e: e.value)
     return {"f_max": top.value, "f_min": min(e.value for e in found),
             "eta": top.multiplier}
+
+
+# Beyond the chapter (the page "To orbit"): the capstone's choices, which the chapter does not
+# make: each stage's thrust over its ignition weight, and one diameter for the whole vehicle.
+CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
+CAPSTONE_DIAMETER = 3.0  # m
+
+
+def _eo_1():
+    e, p = EXAMPLE_13_7, PROBLEM_13_2
+    first = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
+                           payload_mass=e.payload_mass,
+                           thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
+                           diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
+                           assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
+                           max_iterations=1).final.ascent
+    return {"losses": first.drag_loss + first.gravity_loss,
+            "speed_margin": first.orbit_speed_margin}
+
+
+def _eo_2():
+    v = EXAMPLE_13_3
+    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
+                  isp=v.isp, thrust=v.thrust)
+    gamma0 = pitchover_angle_for_ascent([stage], 0.0, diameter=v.diameter)
+    r = simulate_ascent([stage], 0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
+    return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}
 
 
 _EXERCISE_LIST = (
@@ -757,6 +790,41 @@ _EXERCISE_LIST = (
             Part("eta", "Lagrange multiplier at the maximum", rel_tol=0.005),
         ),
     ),
+    Exercise(
+        id="EO.1",
+        section="orbit",
+        title="What the first sizing of the three-stage launcher really costs",
+        question=(
+            "Size the stages of Example 13.7 (Isp 400, 350 and 300 s; structural ratios 0.10, "
+            "0.15 and 0.20; 5000 kg payload) for the budget of Problem 13.2: circular speed at "
+            "300 km, less the ground's eastward speed at 28.5 deg, plus 2 km/s of losses. Give "
+            "each stage a thrust of 1.4, 1.0 and 0.8 times the weight it ignites with, make "
+            "the whole vehicle 3 m across, launch it due east from 28.5 deg with the pitchover "
+            "of Example 13.3 at 130 m, and aim the pitchover angle so that the last burnout "
+            "is horizontal. What drag plus gravity loss does the flight pay, and by how much "
+            "does its inertial burnout speed beat (or miss) the circular speed there?"
+        ),
+        parts=(
+            Part("losses", "drag plus gravity loss", "m/s", rel_tol=0.02),
+            Part("speed_margin", "inertial burnout speed minus circular speed", "m/s",
+                 rel_tol=0.0, abs_tol=10.0),
+        ),
+    ),
+    Exercise(
+        id="EO.2",
+        section="orbit",
+        title="Example 13.3's rocket aimed at the horizon",
+        question=(
+            "Fly the vehicle of Example 13.3 as the text states it (68,000 kg, 933.913 kN, "
+            "Isp 390 s, mass ratio 7, 5 m, C_D 0.5, pitchover at 130 m) over the non-rotating "
+            "earth, with the pitchover angle that makes the burnout horizontal. What is that "
+            "angle, and how far short of the circular speed at the burnout altitude is it?"
+        ),
+        parts=(
+            Part("gamma0", "pitchover angle gamma_0", "deg", rel_tol=0.0, abs_tol=0.001),
+            Part("shortfall", "circular speed minus burnout speed", "m/s", rel_tol=0.01),
+        ),
+    ),
 )
 
 EXERCISES = MappingProxyType(
@@ -792,6 +860,8 @@ _SOLVERS = MappingProxyType(
         "E13.6.1": _e13_6_1,
         "E13.6.2": _e13_6_2,
         "E13.6.3": _e13_6_3,
+        "EO.1": _eo_1,
+        "EO.2": _eo_2,
     }
 )
 

@@ -39,8 +39,12 @@ SOLUTION_START = re.compile(r"\{solution-start\}\s+(\S+)")
 CHECK_CALL = re.compile(r"""\bcheck\(\s*["']([^"']+)["']""")
 
 
+# Sections whose exercises sit on a page of their own rather than on exercises_<section>.ipynb.
+PAGES = {"orbit": "to_orbit.ipynb"}
+
+
 def page_path(section):
-    return BOOK / f"exercises_{section.replace('.', '_')}.ipynb"
+    return BOOK / PAGES.get(section, f"exercises_{section.replace('.', '_')}.ipynb")
 
 
 def label_of(exercise_id):

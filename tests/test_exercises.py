@@ -192,7 +192,47 @@ def _independent(exercise_id):
         # y^2 + 2 eta x = 0 there (Eq. 13.66), eta = -(2/3) / (2/sqrt 3) = -1/sqrt 3
         return {"f_max": 2 / (3 * math.sqrt(3)), "f_min": -2 / (3 * math.sqrt(3)),
                 "eta": -1 / math.sqrt(3)}
+    if exercise_id in ("EO.1", "EO.2"):
+        return _independent_orbit(exercise_id)
     raise KeyError(exercise_id)
+
+
+def _independent_orbit(exercise_id):
+    """The page "To orbit": flights by the Cartesian references, aimed by a root search."""
+    from ascent_reference import reference_ascent
+    from scipy.optimize import brentq
+
+    from rocketlib import optimal_staging
+
+    if exercise_id == "EO.2":  # Example 13.3 as the text states it, aimed at the horizon
+        v = examples.EXAMPLE_13_3
+        inputs = dict(m0=v.m0, thrust=v.thrust, isp=v.isp, mass_ratio=v.mass_ratio,
+                      diameter=v.diameter)
+        gamma0 = brentq(lambda g: reference_gravity_turn(**inputs, pitchover_angle_deg=g)[
+            "burnout_gamma_deg"], 89.7, 89.85, xtol=1e-10)
+        r = reference_gravity_turn(**inputs, pitchover_angle_deg=gamma0)
+        v_c = math.sqrt(398_600e9 / (6378e3 + r["burnout_altitude"]))
+        return {"gamma0": gamma0, "shortfall": v_c - r["burnout_speed"]}
+    # EO.1: Example 13.7's stages sized (13.6) for Problem 13.2's budget
+    e = examples.EXAMPLE_13_7
+    budget = (math.sqrt(398_600e9 / 6678e3) - 7.292115e-5 * 6378e3 * math.cos(math.radians(28.5))
+              + 2e3)
+    design = optimal_staging(budget, isp=e.isp, structural_ratio=e.structural_ratio,
+                             payload_mass=e.payload_mass)
+    stages = [(mp, me, isp, tw * m0 * G0) for mp, me, isp, tw, m0 in zip(
+        design.propellant_masses, design.empty_masses, e.isp, (1.4, 1.0, 0.8),
+        design.initial_masses, strict=True)]
+
+    def fly(gamma0):
+        return reference_ascent(stages, e.payload_mass, 3.0, pitchover_angle_deg=gamma0,
+                                launch_latitude_deg=28.5)
+
+    gamma0 = brentq(lambda g: fly(g)[-1]["inertial_gamma_deg"], 89.3, 89.9, xtol=1e-10)
+    flight = fly(gamma0)
+    last = flight[-1]
+    v_c = math.sqrt(398_600e9 / (6378e3 + last["burnout_altitude"]))
+    return {"losses": sum(s["drag_loss"] + s["gravity_loss"] for s in flight),
+            "speed_margin": last["inertial_speed"] - v_c}
 
 
 IDS = list(EXERCISES)
@@ -409,6 +449,7 @@ def test_registry_and_results_are_read_only():
 def test_tolerance_texts():
     parts = {p.name: p for e in EXERCISES.values() for p in e.parts}
     assert parts["pitchover_angle"].tolerance_text == "within 0.001 deg"
+    assert parts["speed_margin"].tolerance_text == "within 10 m/s"
     assert parts["payload_mass"].tolerance_text == "within 1 %"
     assert parts["n_stages"].tolerance_text == "exactly"
 
