@@ -8,6 +8,9 @@ parts:
       - file: book/13_4_rocket_performance
       - file: book/13_5_restricted_staging
       - file: book/13_6_optimal_staging
+  - caption: Beyond the chapter
+    chapters:
+      - file: book/to_orbit
   - caption: Exercises
     chapters:
       - file: book/exercises_13_2

@@ -840,15 +840,18 @@ class AscentResult:
         """Per stage and at the end, in km, km/s and degrees (explicit formats)."""
         lines = ["stage  burnout: t [s]  h [km]  x [km]  v [km/s]  gamma [deg]  "
                  "drag [km/s]  gravity [km/s]"]
+        def shown(value, digits):  # rounded, and never "-0.000"
+            return round(value, digits) + 0.0
+
         for i, s in enumerate(self.stages, start=1):
             lines.append(
                 f"{i:5d}  {s.burnout_time:14.1f} {s.burnout_altitude / 1e3:7.1f} "
                 f"{s.burnout_downrange / 1e3:7.1f} {s.burnout_speed / 1e3:9.3f} "
-                f"{s.burnout_gamma_deg:12.3f} {s.drag_loss / 1e3:12.3f} "
-                f"{s.gravity_loss / 1e3:15.3f}"
+                f"{shown(s.burnout_gamma_deg, 3):12.3f} {shown(s.drag_loss / 1e3, 3):12.3f} "
+                f"{shown(s.gravity_loss / 1e3, 3):15.3f}"
             )
         verdict = ("in orbit" if self.in_orbit else
-                   f"{self.orbit_speed_margin:+.0f} m/s against circular speed")
+                   f"{shown(self.orbit_speed_margin, 1):+.1f} m/s against circular speed")
         lines.append(f"inertial speed {self.burnout_inertial_speed / 1e3:.3f} km/s, circular "
                      f"{self.circular_speed / 1e3:.3f} km/s: {verdict}")
         if self.impacted:
@@ -1204,7 +1207,7 @@ class OrbitSizingResult:
             lines.append(
                 f"{i:4d}  {s.required_delta_v / 1e3:16.3f} {s.design.total_mass / 1e3:7.1f} "
                 f"{s.ascent.burnout_altitude / 1e3:10.1f} {s.flown_losses / 1e3:14.3f} "
-                f"{s.ascent.orbit_speed_margin:17.1f}"
+                f"{round(s.ascent.orbit_speed_margin, 1) + 0.0:17.1f}"
             )
         return "\n".join(lines)
 
