@@ -125,6 +125,9 @@ _DOP_D = _dop.D
 _DOP_A_EXTRA = _dop.A[_N_STAGES + 1:]
 _DOP_C_EXTRA = _dop.C[_N_STAGES + 1:].tolist()
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
+# (stage, c_s, row s of A up to the diagonal) for the stages after the first
+_DOP_STAGES = tuple((s, _DOP_C[s], _DOP_A[s, :s].copy()) for s in range(1, _N_STAGES))
+_DOP_B12 = _DOP_B[:_N_STAGES].copy()
 
 
 class DenseSolution:
@@ -292,9 +295,9 @@ def dop853(rates, t_span, y0, *, rtol, atol, first_step=None, events=()):
             t_new = min(t + h_abs, tf)
             h = t_new - t
             k[0] = f
-            for s in range(1, _N_STAGES):
-                k[s] = rates(t + _DOP_C[s] * h, (y + h * (_DOP_A[s, :s] @ k[:s])).tolist())
-            y_new = y + h * (_DOP_B @ k[:_N_STAGES])
+            for s, c, a in _DOP_STAGES:
+                k[s] = rates(t + c * h, (y + h * (a @ k[:s])).tolist())
+            y_new = y + h * (_DOP_B12 @ k[:_N_STAGES])
             k[12] = f_new = np.asarray(rates(t_new, y_new.tolist()), dtype=float)
             nfev += _N_STAGES
             scale = atol + np.maximum(np.abs(y), np.abs(y_new)) * rtol

@@ -336,6 +336,8 @@ def _vehicle(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitchover_
 def _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch, impact, name):
     """Assemble a GravityTurnResult from sampled arrays (gamma in rad, q in Pa)."""
     tq, vq, hq = (float(value) for value in max_q_point)
+    # One call for the samples and the max-q point: the standard atmosphere is costly.
+    mach = mach_number(np.append(v, vq), np.append(h, hq), geopotential=name == "rkf45")
     return GravityTurnResult(
         t=t,
         speed=v,
@@ -343,7 +345,7 @@ def _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch, im
         downrange=x,
         altitude=h,
         dynamic_pressure=q,
-        mach=mach_number(v, h, geopotential=name == "rkf45"),
+        mach=mach[:-1],
         burnout_time=float(t[-1]),
         burnout_speed=float(v[-1]),
         burnout_gamma_deg=float(gamma[-1] / _DEG),
@@ -355,7 +357,7 @@ def _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch, im
         max_q_time=tq,
         max_q_speed=vq,
         max_q_altitude=hq,
-        max_q_mach=mach_number(vq, hq, geopotential=name == "rkf45"),
+        max_q_mach=float(mach[-1]),
         pitchover_time=t_pitch,
         impacted=impact is not None,
         impact_time=impact,
@@ -1038,15 +1040,16 @@ def simulate_ascent(stages, payload_mass, *, diameter, drag_coefficient=0.5,
     v_inertial = math.hypot(v_east, v_up)
     gain = v_inertial - v_bo + (y_end[6] if omega else 0.0)
     v_circ = math.sqrt(MU_EARTH / r_bo)
+    mach = mach_number(np.append(v, vq), np.append(h, hq))
     arrays = {name: frozen_array(a) for name, a in (
         ("t", times), ("speed", v), ("gamma_deg", gamma / _DEG), ("downrange", x),
-        ("altitude", h), ("dynamic_pressure", q), ("mach", mach_number(v, h)))}
+        ("altitude", h), ("dynamic_pressure", q), ("mach", mach[:-1]))}
     return AscentResult(
         **arrays,
         burnout_time=t_end, burnout_speed=v_bo, burnout_gamma_deg=gamma_bo / _DEG,
         burnout_altitude=h_bo, burnout_downrange=y_end[2], drag_loss=y_end[4],
         gravity_loss=y_end[5], max_q=dynamic_pressure(vq, hq), max_q_time=float(tq),
-        max_q_speed=float(vq), max_q_altitude=float(hq), max_q_mach=mach_number(vq, hq),
+        max_q_speed=float(vq), max_q_altitude=float(hq), max_q_mach=float(mach[-1]),
         pitchover_time=t_pitch, impacted=flight.impact_time is not None,
         impact_time=flight.impact_time, stages=tuple(per_stage),
         separation_times=tuple(s.burnout_time for s in per_stage[:-1]),
