@@ -29,9 +29,11 @@ from rocketlib.performance import (
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
+    BurnoutSpeedRange,
     OptimalStagingResult,
     RestrictedStagingResult,
     Stage,
+    burnout_speed_range,
     burnout_velocity_limit,
     mass_ratio,
     optimal_staging,
@@ -65,6 +67,23 @@ from rocketlib.trajectory import (
     size_for_orbit,
 )
 
+# Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
+# (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).
+_LAZY_SUBMODULES = ("examples", "exercises")
+
+
+def __getattr__(name):
+    if name in _LAZY_SUBMODULES:
+        import importlib
+
+        return importlib.import_module(f"rocketlib.{name}")
+    raise AttributeError(f"module 'rocketlib' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted([*globals(), *_LAZY_SUBMODULES])
+
+
 __all__ = [
     "AscentResult",
     "AscentStage",
@@ -75,6 +94,7 @@ __all__ = [
     "R_EARTH",
     "RHO0",
     "SCALE_HEIGHT",
+    "BurnoutSpeedRange",
     "ConstrainedExtremum",
     "GravityTurnResult",
     "InfeasibleDesignError",
@@ -88,6 +108,7 @@ __all__ = [
     "Stage",
     "StagedSoundingResult",
     "burn_time",
+    "burnout_speed_range",
     "burnout_velocity_limit",
     "circular_orbit_speed",
     "delta_v",

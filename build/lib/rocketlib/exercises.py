@@ -37,19 +37,10 @@ from scipy.optimize import brentq
 
 from rocketlib._validation import require_real
 from rocketlib.constants import ATM, G0, R_EARTH
-from rocketlib.examples import (
-    EXAMPLE_13_3,
-    EXAMPLE_13_7,
-    PROBLEM_13_1,
-    PROBLEM_13_2,
-    PROBLEM_13_3,
-    PROBLEM_13_4,
-    PROBLEM_13_5,
-    PROBLEM_13_6,
-)
 from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
+    SoundingStage,
     burn_time,
     propellant_fraction,
     round_trip_vehicle,
@@ -68,10 +59,7 @@ from rocketlib.trajectory import (
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
-    pitchover_angle_for_ascent,
-    simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
 )
 
 __all__ = [
@@ -158,8 +146,7 @@ class Exercise:
     Attributes
     ----------
     id : str
-        ``"P13.n"`` (the chapter's problems), ``"E13.s.k"`` (ours), or ``"EO.k"`` (ours, for
-        the page beyond the chapter, "To orbit", section ``"orbit"``).
+        ``"P13.n"`` (the chapter's problems) or ``"E13.s.k"`` (ours).
     section : str
         The chapter section it belongs to, e.g. ``"13.5"``.
     title : str
@@ -210,10 +197,35 @@ class Exercise:
 
 
 def glue_exercises(section):
-    """Moved to :func:`rocketlib.book.glue_exercises`; kept here for the notebooks."""
-    from rocketlib.book import glue_exercises as glue
+    """Glue the title, question and self-check text of a section's exercises for its page.
 
-    return glue(section)
+    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
+    ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
+    that :func:`check` grades against.
+
+    Parameters
+    ----------
+    section : str
+        A chapter section, e.g. ``"13.5"``.
+
+    Returns
+    -------
+    tuple of str
+        The ids glued, in registry order.
+    """
+    from IPython.display import Markdown
+    from myst_nb import glue
+
+    ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
+    if not ids:
+        sections = sorted({ex.section for ex in EXERCISES.values()})
+        raise ValueError(f"section must be one of {sections}, got {section!r}")
+    for exercise_id in ids:
+        ex = EXERCISES[exercise_id]
+        for kind, text in (("title", ex.title), ("question", ex.question),
+                           ("parts", ex.self_check_markdown())):
+            glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
+    return ids
 
 
 @dataclass(frozen=True)
@@ -282,26 +294,38 @@ class CheckResult:
 # The exercises and their solutions (all with rocketlib)
 # ---------------------------------------------------------------------------------------------
 
-# The chapter's vehicles and data sets come from rocketlib.examples.
-_EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
+# Example 13.3's vehicle as the gravity-turn explorer starts (Fig. 13.3).
+_EXAMPLE_13_3 = dict(m0=68_000.0, thrust=933.91e3, isp=390.0, mass_ratio=7.0, diameter=5.0)
+
+# Our Problem 13.1: a two-stage solid sounding rocket (our data).
+_P13_1_STAGES = (
+    SoundingStage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
+    SoundingStage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
+)
+_P13_1_PAYLOAD, _P13_1_COAST = 100.0, 3.0
+
+# Problem 13.2's launch vehicle.
+_P13_2_STAGES = (
+    Stage(propellant_mass=2 * 450e3, empty_mass=2 * (525e3 - 450e3), isp=290.0),
+    Stage(propellant_mass=600e3, empty_mass=30e3, isp=450.0),
+)
 
 
 def _p13_1():
-    r = staged_sounding_rocket(**PROBLEM_13_1.staged_sounding_rocket_inputs())
+    r = staged_sounding_rocket(_P13_1_STAGES, _P13_1_PAYLOAD, [_P13_1_COAST])
     return {"burnout_speed": r.burnout_speeds[1], "max_altitude": r.max_altitude}
 
 
 def _p13_2():
-    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
-    return {"payload_mass": payload_for_delta_v(dv, PROBLEM_13_2.stages)}
+    return {"payload_mass": payload_for_delta_v(launch_delta_v(300e3, 28.5, 2e3), _P13_2_STAGES)}
 
 
 def _p13_3():
-    return {"empty_mass": round_trip_vehicle(**PROBLEM_13_3.round_trip_inputs()).empty_mass}
+    return {"empty_mass": round_trip_vehicle(4.22e3, 4.22e3, 450.0, 3500.0, 4.0).empty_mass}
 
 
 def _p13_4():
-    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
+    r = restricted_staging(3, 310.0, 20e3 / (150e3 - 10e3), 10e3 / 150e3, 10e3)
     answers = {"n": r.mass_ratio, "delta_v": r.burnout_velocity}
     for i in range(3):
         answers[f"m_p{i + 1}"] = r.propellant_masses[i]
@@ -311,14 +335,14 @@ def _p13_4():
 
 
 def _p13_5():
-    found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
+    found = extrema_on_circle(lambda x, y: (x + y) ** 2, center=(1.0, 0.0), radius=1.0)
     maxima = sorted(e.value for e in found if e.kind == "maximum")
     minimum = min(e.value for e in found if e.kind == "minimum")
     return {"z_max": maxima[-1], "z_local_max": maxima[0], "z_min": minimum}
 
 
 def _p13_6():
-    return {"total_mass": optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).total_mass}
+    return {"total_mass": optimal_staging(6.2e3, [300.0, 235.0], [0.2, 0.3], 10.0).total_mass}
 
 
 def _e13_2_1():
@@ -339,8 +363,8 @@ def _e13_2_3():
 
 def _e13_3_1():
     return {
-        "c_sea_level": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2),
-        "c_vacuum": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2),
+        "c_sea_level": effective_exhaust_velocity(250.0, 2800.0, 70e3, ATM, 1.2),
+        "c_vacuum": effective_exhaust_velocity(250.0, 2800.0, 70e3, 0.0, 1.2),
     }
 
 
@@ -349,15 +373,14 @@ def _e13_3_2():
 
 
 def _e13_3_3():
-    vacuum = thrust(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2)
-    return {"thrust_gain": vacuum - thrust(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2)}
+    vacuum = thrust(250.0, 2800.0, 70e3, 0.0, 1.2)
+    return {"thrust_gain": vacuum - thrust(250.0, 2800.0, 70e3, ATM, 1.2)}
 
 
 def _e13_4_1():
     fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
-    n = 1 / (1 - fraction)  # Eq. (13.29)
     return {"propellant_fraction": fraction,
-            "burn_time": burn_time(320.0, mass_ratio=n, thrust_to_weight=0.8)}
+            "burn_time": burn_time(320.0, 1 / (1 - fraction), 0.8)}  # n from Eq. (13.29)
 
 
 def _e13_4_2():
@@ -379,16 +402,14 @@ def _e13_4_4():
 
 def _e13_4_5():
     def payload(latitude_deg):
-        dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
-        return payload_for_delta_v(dv, PROBLEM_13_2.stages)
+        return payload_for_delta_v(launch_delta_v(300e3, latitude_deg, 2e3), _P13_2_STAGES)
 
-    return {"payload_gain": payload(5.2) - payload(PROBLEM_13_2.latitude_deg)}
+    return {"payload_gain": payload(5.2) - payload(28.5)}
 
 
 def _e13_5_1():
     def speed(n):
-        return restricted_staging(n, isp=300.0, structural_ratio=0.10, payload_fraction=0.02,
-                                  payload_mass=1.0).burnout_velocity
+        return restricted_staging(n, 300.0, 0.10, 0.02, 1.0).burnout_velocity
 
     n = 1
     while speed(n + 1) >= 1.01 * speed(n):
@@ -398,8 +419,7 @@ def _e13_5_1():
 
 def _e13_5_2():
     # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
-    per_second = restricted_staging(1, isp=1.0, structural_ratio=0.08, payload_fraction=0.02,
-                                    payload_mass=1.0).burnout_velocity
+    per_second = restricted_staging(1, 1.0, 0.08, 0.02, 1.0).burnout_velocity
     return {"isp": 9.3e3 / per_second}
 
 
@@ -409,11 +429,9 @@ def _e13_5_3():
 
 def _e13_5_4():
     n = 1
-    while restricted_staging(n, isp=400.0, structural_ratio=0.10, payload_fraction=0.02,
-                              payload_mass=1.0).burnout_velocity < 12e3:
+    while restricted_staging(n, 400.0, 0.10, 0.02, 1.0).burnout_velocity < 12e3:
         n += 1
-    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, structural_ratio=0.10,
-                                                                 payload_fraction=0.02)}
+    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, 0.10, 0.02)}
 
 
 def _e13_5_5():
@@ -422,12 +440,12 @@ def _e13_5_5():
 
 
 def _e13_6_1():
-    r = optimal_staging(9e3, isp=[300.0, 450.0], structural_ratio=[0.10, 0.15], payload_mass=5000.0)
+    r = optimal_staging(9e3, [300.0, 450.0], [0.10, 0.15], 5000.0)
     return {"total_mass": r.total_mass, "n1": r.mass_ratios[0]}
 
 
 def _e13_6_2():
-    r = optimal_staging(9e3, isp=[450.0, 300.0], structural_ratio=[0.15, 0.10], payload_mass=5000.0)
+    r = optimal_staging(9e3, [450.0, 300.0], [0.15, 0.10], 5000.0)
     return {"total_mass": r.total_mass, "step_mass_1": r.step_masses[0]}
 
 
@@ -436,33 +454,6 @@ def _e13_6_3():
     top = max(found, key=lambda e: e.value)
     return {"f_max": top.value, "f_min": min(e.value for e in found),
             "eta": top.multiplier}
-
-
-# Beyond the chapter (the page "To orbit"): the capstone's choices, which the chapter does not
-# make: each stage's thrust over its ignition weight, and one diameter for the whole vehicle.
-CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
-CAPSTONE_DIAMETER = 3.0  # m
-
-
-def _eo_1():
-    e, p = EXAMPLE_13_7, PROBLEM_13_2
-    first = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
-                           payload_mass=e.payload_mass,
-                           thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
-                           diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
-                           assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
-                           max_iterations=1).final.ascent
-    return {"losses": first.drag_loss + first.gravity_loss,
-            "speed_margin": first.orbit_speed_margin}
-
-
-def _eo_2():
-    v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
-    gamma0 = pitchover_angle_for_ascent([stage], 0.0, diameter=v.diameter)
-    r = simulate_ascent([stage], 0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
-    return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}
 
 
 _EXERCISE_LIST = (
@@ -790,41 +781,6 @@ _EXERCISE_LIST = (
             Part("eta", "Lagrange multiplier at the maximum", rel_tol=0.005),
         ),
     ),
-    Exercise(
-        id="EO.1",
-        section="orbit",
-        title="What the first sizing of the three-stage launcher really costs",
-        question=(
-            "Size the stages of Example 13.7 (Isp 400, 350 and 300 s; structural ratios 0.10, "
-            "0.15 and 0.20; 5000 kg payload) for the budget of Problem 13.2: circular speed at "
-            "300 km, less the ground's eastward speed at 28.5 deg, plus 2 km/s of losses. Give "
-            "each stage a thrust of 1.4, 1.0 and 0.8 times the weight it ignites with, make "
-            "the whole vehicle 3 m across, launch it due east from 28.5 deg with the pitchover "
-            "of Example 13.3 at 130 m, and aim the pitchover angle so that the last burnout "
-            "is horizontal. What drag plus gravity loss does the flight pay, and by how much "
-            "does its inertial burnout speed beat (or miss) the circular speed there?"
-        ),
-        parts=(
-            Part("losses", "drag plus gravity loss", "m/s", rel_tol=0.02),
-            Part("speed_margin", "inertial burnout speed minus circular speed", "m/s",
-                 rel_tol=0.0, abs_tol=10.0),
-        ),
-    ),
-    Exercise(
-        id="EO.2",
-        section="orbit",
-        title="Example 13.3's rocket aimed at the horizon",
-        question=(
-            "Fly the vehicle of Example 13.3 as the text states it (68,000 kg, 933.913 kN, "
-            "Isp 390 s, mass ratio 7, 5 m, C_D 0.5, pitchover at 130 m) over the non-rotating "
-            "earth, with the pitchover angle that makes the burnout horizontal. What is that "
-            "angle, and how far short of the circular speed at the burnout altitude is it?"
-        ),
-        parts=(
-            Part("gamma0", "pitchover angle gamma_0", "deg", rel_tol=0.0, abs_tol=0.001),
-            Part("shortfall", "circular speed minus burnout speed", "m/s", rel_tol=0.01),
-        ),
-    ),
 )
 
 EXERCISES = MappingProxyType(
@@ -860,8 +816,6 @@ _SOLVERS = MappingProxyType(
         "E13.6.1": _e13_6_1,
         "E13.6.2": _e13_6_2,
         "E13.6.3": _e13_6_3,
-        "EO.1": _eo_1,
-        "EO.2": _eo_2,
     }
 )
 
