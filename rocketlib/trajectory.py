@@ -848,21 +848,23 @@ class AscentResult:
 
     def summary(self):
         """Per stage and at the end, in km, km/s and degrees (explicit formats)."""
-        lines = ["stage  burnout: t [s]  h [km]  x [km]  v [km/s]  gamma [deg]  "
-                 "drag [km/s]  gravity [km/s]"]
+        lines = ["stage burnout: t [s]  h [km]  x [km]  v [km/s]  gamma [deg]",
+                 "                 drag loss [km/s]  gravity loss [km/s]"]
+
         def shown(value, digits):  # rounded, and never "-0.000"
             return round(value, digits) + 0.0
 
         for i, s in enumerate(self.stages, start=1):
             lines.append(
-                f"{i:5d}  {s.burnout_time:14.1f} {s.burnout_altitude / 1e3:7.1f} "
+                f"{i:5d} {s.burnout_time:14.1f} {s.burnout_altitude / 1e3:7.1f} "
                 f"{s.burnout_downrange / 1e3:7.1f} {s.burnout_speed / 1e3:9.3f} "
-                f"{shown(s.burnout_gamma_deg, 3):12.3f} {shown(s.drag_loss / 1e3, 3):12.3f} "
-                f"{shown(s.gravity_loss / 1e3, 3):15.3f}"
+                f"{shown(s.burnout_gamma_deg, 3):12.3f}"
             )
+            lines.append(f"{'':17}{shown(s.drag_loss / 1e3, 3):16.3f} "
+                         f"{shown(s.gravity_loss / 1e3, 3):20.3f}")
         verdict = ("in orbit" if self.in_orbit else
-                   f"{shown(self.orbit_speed_margin, 1):+.1f} m/s against circular speed")
-        lines.append(f"inertial speed {self.burnout_inertial_speed / 1e3:.3f} km/s, circular "
+                   f"{shown(self.orbit_speed_margin, 1):+.1f} m/s against it")
+        lines.append(f"in space {self.burnout_inertial_speed / 1e3:.3f} km/s, circular "
                      f"{self.circular_speed / 1e3:.3f} km/s: {verdict}")
         if self.impacted:
             lines.insert(0, f"Fell back to the ground at t = {self.impact_time:.1f} s.")
@@ -1213,12 +1215,12 @@ class OrbitSizingResult:
 
     def summary(self):
         """One line per pass: sizing speed, total mass, burnout altitude, speed margin."""
-        lines = ["pass  sized for [km/s]  m0 [t]  h_bo [km]  losses [km/s]  v - v_circ [m/s]"]
+        lines = ["pass  dv [km/s]  m0 [t]  h_bo [km]  net loss [km/s]  v - v_c [m/s]"]
         for i, s in enumerate(self.steps, start=1):
             lines.append(
-                f"{i:4d}  {s.required_delta_v / 1e3:16.3f} {s.design.total_mass / 1e3:7.1f} "
-                f"{s.ascent.burnout_altitude / 1e3:10.1f} {s.flown_losses / 1e3:14.3f} "
-                f"{round(s.ascent.orbit_speed_margin, 1) + 0.0:17.1f}"
+                f"{i:4d}  {s.required_delta_v / 1e3:9.3f} {s.design.total_mass / 1e3:7.1f} "
+                f"{s.ascent.burnout_altitude / 1e3:10.1f} {s.flown_losses / 1e3:16.3f} "
+                f"{round(s.ascent.orbit_speed_margin, 1) + 0.0:14.1f}"
             )
         return "\n".join(lines)
 

@@ -303,7 +303,7 @@ def test_size_for_orbit_closes_the_loop_for_example_13_7():
     for s, tw, m0 in zip(sizing.final.stages, (1.4, 1.0, 0.8),
                          sizing.final.design.initial_masses, strict=True):
         assert s.thrust == pytest.approx(tw * m0 * G0, rel=1e-12)
-    assert "v - v_circ" in sizing.summary()
+    assert "v - v_c [m/s]" in sizing.summary()
 
 
 @pytest.mark.parametrize(

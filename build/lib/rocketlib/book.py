@@ -1,0 +1,171 @@
+"""Helpers that only the book's notebooks use: gluing numbers, printed-against-ours tables.
+
+The physics modules never import this module; it sits on top of them, like the
+figures and widgets. Gluing needs myst-nb (installed with the book's
+dependencies), which is imported only when a glue helper is called.
+
+Examples
+--------
+>>> from rocketlib.book import printed_vs_ours, rounded
+>>> rounded(5737.123456789012)
+5737.123457
+>>> print(printed_vs_ours([("burnout speed [km/s]", "5.737", 5.7368, ".3f")]))
+quantity              chapter  rocketlib  to the printed digits
+--------------------  -------  ---------  ---------------------
+burnout speed [km/s]    5.737      5.737                 agrees
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+from rocketlib.tables import table
+
+__all__ = ["glue_exercises", "glue_numbers", "printed_vs_ours", "rounded"]
+
+
+def rounded(value, digits=10):
+    """``value`` rounded to ``digits`` significant digits, as a float.
+
+    For numbers glued into the book's prose: more digits than any text shows,
+    and the same stored output on every machine, whatever the last bits of the
+    floating-point arithmetic there.
+
+    Parameters
+    ----------
+    value : float
+        A real number (a numpy scalar or 0-d array too).
+    digits : int, optional
+        Significant digits kept (10).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> rounded(2 / 3, 4)
+    0.6667
+    """
+    return float(f"{_real('value', value):.{digits}g}")
+
+
+def _real(name, value):
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, bool | np.bool_) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number (one value, not a sequence or text), "
+                         f"got {value!r}")
+    return float(value)
+
+
+def glue_numbers(**values):
+    """Glue several numbers for the page's prose in one call, each through :func:`rounded`.
+
+    ``glue_numbers(v_bo_kms=r.burnout_speed / 1e3, h_bo_km=r.burnout_altitude / 1e3)``
+    does what ``glue("v_bo_kms", rounded(...), display=False)`` did once per name;
+    the text then shows them with ``{glue:text}`\\`v_bo_kms:.3f\\```.
+
+    Parameters
+    ----------
+    **values : float
+        Glue name -> number (numpy scalars and 0-d arrays too).
+
+    Returns
+    -------
+    dict
+        The names and the rounded values glued, in the order given.
+
+    Raises
+    ------
+    ValueError
+        If no value is given, or one is not a single real number (a string, a
+        sequence, a boolean); nothing is glued then.
+    """
+    if not values:
+        raise ValueError("glue_numbers needs at least one name=value, got none")
+    glued = {name: rounded(_real(name, value)) for name, value in values.items()}
+    from myst_nb import glue
+
+    for name, value in glued.items():
+        glue(name, value, display=False)
+    return glued
+
+
+def printed_vs_ours(rows):
+    """A table of the chapter's printed values beside ours, judged to the printed digit.
+
+    Parameters
+    ----------
+    rows : iterable of tuple
+        ``(quantity, printed, ours, fmt)`` or ``(quantity, printed, ours, fmt, unit)``:
+        the quantity's name; the chapter's value as printed, either its text
+        (thousands separators allowed) or a :class:`rocketlib.examples.Printed`
+        (which knows its last digit); our value (a number in the same unit);
+        the format spec for ours (e.g. ``".3f"``); and, where neither the printed
+        decimals nor a ``Printed`` show it, the unit of the last printed digit
+        (e.g. 10 for "131,990").
+
+    Returns
+    -------
+    Table
+        Columns quantity, chapter, rocketlib and whether ours agrees to within
+        half a unit of the last printed digit (else by how much it is off).
+
+    Examples
+    --------
+    >>> from rocketlib.examples import Printed
+    >>> t = printed_vs_ours([("m_p1 [kg]", Printed("131,990", last_digit=10), 131_993.0, ",.0f")])
+    >>> t.rows[0]
+    ('m_p1 [kg]', '131,990', '131,993', 'agrees')
+    """
+    out = []
+    for quantity, printed, ours, fmt, *unit in rows:
+        text = str(printed)
+        if unit:
+            last_digit = unit[0]
+        elif getattr(printed, "resolution", None) is not None:
+            last_digit = printed.resolution
+        else:
+            last_digit = 10.0 ** -len(text.partition(".")[2])
+        diff = ours - float(text.replace(",", ""))
+        agrees = abs(diff) <= 0.5 * last_digit * (1 + 1e-9)
+        out.append((quantity, text, format(ours, fmt),
+                    "agrees" if agrees else f"off by {diff:+{fmt}}"))
+    return table(("quantity", "chapter", "rocketlib", "to the printed digits"), out)
+
+
+def glue_exercises(section):
+    """Glue the title, question and self-check text of a section's exercises for its page.
+
+    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
+    ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
+    that :func:`rocketlib.exercises.check` grades against.
+
+    Parameters
+    ----------
+    section : str
+        A chapter section, e.g. ``"13.5"``.
+
+    Returns
+    -------
+    tuple of str
+        The ids glued, in registry order.
+    """
+    from IPython.display import Markdown
+    from myst_nb import glue
+
+    from rocketlib.exercises import EXERCISES
+
+    ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
+    if not ids:
+        sections = sorted({ex.section for ex in EXERCISES.values()})
+        raise ValueError(f"section must be one of {sections}, got {section!r}")
+    for exercise_id in ids:
+        ex = EXERCISES[exercise_id]
+        for kind, text in (("title", ex.title), ("question", ex.question),
+                           ("parts", ex.self_check_markdown())):
+            glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
+    return ids

@@ -1,0 +1,758 @@
+"""The chapter's reference vehicles and data sets, each defined once, in SI units.
+
+Every object below is a frozen dataclass holding the inputs of one worked
+example or problem of Chapter 13 (kg, N, s, m, m/s; angles in degrees only
+where a name ends in ``_deg``), with:
+
+* a method that returns those inputs as keyword arguments of the rocketlib
+  function the example uses, e.g. ``simulate_gravity_turn(**EXAMPLE_13_3.gravity_turn_inputs())``;
+* ``printed``: the answers as the chapter prints them, a read-only mapping from a
+  name with its unit (``"burnout speed [km/s]"``) to a :class:`Printed` value that
+  keeps the printed text, and so its precision.
+
+Notebooks, exercises, figures, tests and benchmarks take their data from here;
+nothing else types a vehicle in.
+
+Examples
+--------
+>>> from rocketlib.examples import EXAMPLE_13_2
+>>> EXAMPLE_13_2.m0, EXAMPLE_13_2.mass_ratio
+(68000.0, 7.0)
+>>> EXAMPLE_13_2.printed["burnout speed [km/s]"].value
+5.102
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from rocketlib.constants import G0
+from rocketlib.performance import SoundingStage
+from rocketlib.staging import Stage
+
+__all__ = [
+    "EXAMPLE_13_2",
+    "EXAMPLE_13_3",
+    "EXAMPLE_13_3_PROGRAM",
+    "EXAMPLE_13_4",
+    "EXAMPLE_13_5",
+    "EXAMPLE_13_7",
+    "PROBLEM_13_1",
+    "PROBLEM_13_2",
+    "PROBLEM_13_3",
+    "PROBLEM_13_4",
+    "PROBLEM_13_5",
+    "PROBLEM_13_6",
+    "ConstrainedExtremumProblem",
+    "GravityTurnVehicle",
+    "LaunchVehicle",
+    "OptimalStagingData",
+    "Printed",
+    "RestrictedStagingData",
+    "RoundTripData",
+    "SimilarStagesVehicle",
+    "SingleStageRocket",
+    "StagedSoundingData",
+]
+
+
+@dataclass(frozen=True)
+class Printed:
+    """A number as the chapter prints it.
+
+    Attributes
+    ----------
+    text : str
+        The printed digits, thousands separators allowed, e.g. ``"131,990"``.
+    last_digit : float or None
+        The size of one unit of the last printed digit where the decimals do not
+        show it (10 for ``"131,990"``, 100 for ``"165,700"`` printed to four
+        significant figures); None to read it from the decimals.
+
+    Examples
+    --------
+    >>> p = Printed("131,990", last_digit=10)
+    >>> p.value, p.resolution
+    (131990.0, 10)
+    >>> Printed("5.737").resolution
+    0.001
+    """
+
+    text: str
+    last_digit: float | None = None
+
+    def __post_init__(self):
+        if not isinstance(self.text, str):
+            raise ValueError(f"text must be the printed digits as a str, got {self.text!r}")
+        float(self.text.replace(",", ""))  # a ValueError for anything but a number
+
+    @property
+    def value(self) -> float:
+        """The printed number as a float (in the unit named by its key)."""
+        return float(self.text.replace(",", ""))
+
+    @property
+    def resolution(self) -> float:
+        """One unit of the last printed digit; half of it is the printed precision."""
+        if self.last_digit is not None:
+            return self.last_digit
+        return 10.0 ** -len(self.text.partition(".")[2])
+
+    def __str__(self) -> str:
+        return self.text
+
+    def __float__(self) -> float:
+        return self.value
+
+
+def _printed(**entries):
+    """Read-only mapping name -> Printed from ``text`` or ``(text, last_digit)`` values."""
+    out = {}
+    for key, value in entries.items():
+        out[key] = Printed(*value) if isinstance(value, tuple) else Printed(value)
+    return MappingProxyType(out)
+
+
+# ---------------------------------------------------------------------------------------------
+# Single-stage vehicles: Examples 13.2 and 13.3
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SingleStageRocket:
+    """A single-stage rocket given by its liftoff mass, mass ratio, Isp and thrust.
+
+    Attributes
+    ----------
+    m0 : float
+        Liftoff mass [kg].
+    mass_ratio : float
+        n = m0 / mf, Eq. (13.24) [-].
+    isp : float
+        Specific impulse [s].
+    thrust : float
+        Constant thrust [N].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    m0: float
+    mass_ratio: float
+    isp: float
+    thrust: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    @property
+    def mf(self) -> float:
+        """Burnout mass m0 / n [kg], Eq. (13.24)."""
+        return self.m0 / self.mass_ratio
+
+    @property
+    def mdot(self) -> float:
+        """Propellant mass flow rate T / (Isp g0) [kg/s], Eq. (13.20)."""
+        return self.thrust / (self.isp * G0)
+
+    @property
+    def thrust_to_weight(self) -> float:
+        """Liftoff thrust-to-weight ratio T / (m0 g0) [-]."""
+        return self.thrust / (self.m0 * G0)
+
+    def sounding_rocket_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.sounding_rocket`: m0, mf, mdot, isp."""
+        return {"m0": self.m0, "mf": self.mf, "mdot": self.mdot, "isp": self.isp}
+
+
+@dataclass(frozen=True)
+class GravityTurnVehicle(SingleStageRocket):
+    """A single-stage rocket flown on a gravity turn (Example 13.3).
+
+    Attributes
+    ----------
+    m0, mass_ratio, isp, thrust, printed
+        As in :class:`SingleStageRocket` [kg, -, s, N].
+    diameter : float
+        Vehicle diameter [m]; the frontal area is pi d^2 / 4.
+    drag_coefficient : float
+        Constant C_D [-].
+    pitchover_altitude : float
+        Altitude h_p at which the turn begins [m].
+    pitchover_angle_deg : float
+        Flight-path angle gamma_0 set at pitchover [deg].
+    """
+
+    diameter: float = 5.0
+    drag_coefficient: float = 0.5
+    pitchover_altitude: float = 130.0
+    pitchover_angle_deg: float = 89.85
+
+    def vehicle_inputs(self, **overrides) -> dict:
+        """The vehicle as keyword arguments of :func:`rocketlib.simulate_gravity_turn`.
+
+        m0, thrust, isp, mass_ratio, diameter, drag_coefficient: everything but
+        the pitchover (for :func:`rocketlib.pitchover_angle_for`, which solves for
+        it), with any ``overrides`` (e.g. ``drag_coefficient=0.0``) applied.
+        """
+        inputs = {"m0": self.m0, "thrust": self.thrust, "isp": self.isp,
+                  "mass_ratio": self.mass_ratio, "diameter": self.diameter,
+                  "drag_coefficient": self.drag_coefficient}
+        inputs.update(overrides)
+        return inputs
+
+    def gravity_turn_inputs(self, **overrides) -> dict:
+        """All keyword arguments of :func:`rocketlib.simulate_gravity_turn` for this ascent.
+
+        Parameters
+        ----------
+        **overrides
+            Values to use instead of the example's, e.g. ``pitchover_angle_deg=89.8``
+            or ``integrator="rkf45"``.
+
+        Returns
+        -------
+        dict
+            The vehicle (:meth:`vehicle_inputs`), the pitchover and the overrides.
+        """
+        inputs = self.vehicle_inputs()
+        inputs.update(pitchover_altitude=self.pitchover_altitude,
+                      pitchover_angle_deg=self.pitchover_angle_deg)
+        inputs.update(overrides)
+        return inputs
+
+    def figure_inputs(self) -> dict:
+        """The vehicle as the figures take it: the thrust as ``thrust_to_weight``."""
+        inputs = self.gravity_turn_inputs()
+        inputs["thrust_to_weight"] = inputs.pop("thrust") / (self.m0 * G0)
+        return inputs
+
+
+EXAMPLE_13_2 = SingleStageRocket(
+    m0=68_000.0,
+    mass_ratio=7.0,
+    isp=390.0,
+    thrust=933.91e3,
+    printed=_printed(**{
+        "burnout mass [kg]": "9714.3",
+        "mass flow rate [kg/s]": "244.10",
+        "exhaust velocity [m/s]": "3825.9",
+        "burnout time [s]": "238.8",
+        "burnout altitude [km]": "337.6",
+        "burnout speed [km/s]": "5.102",
+        "max altitude [km]": "1664.6",
+    }),
+)
+"""Example 13.2: a single-stage rocket flown straight up, drag-free, with g = g0.
+
+Liftoff mass 68,000 kg, mass ratio 7, Isp 390 s, thrust 933.91 kN. Use with
+:func:`rocketlib.sounding_rocket` (``**EXAMPLE_13_2.sounding_rocket_inputs()``).
+``printed`` holds Eqs. (b), (c), (e) of the example and its four boxed answers.
+"""
+
+EXAMPLE_13_3 = GravityTurnVehicle(
+    m0=68_000.0,
+    mass_ratio=7.0,
+    isp=390.0,
+    thrust=933.913e3,
+    diameter=5.0,
+    drag_coefficient=0.5,
+    pitchover_altitude=130.0,
+    pitchover_angle_deg=89.85,
+    printed=_printed(**{
+        "burn time [s]": "238.776",
+        "max q [atm]": "0.156",
+        "time of max q [min]": "1.110",
+        "speed at max q [km/s]": "0.302",
+        "altitude at max q [km]": "9.424",
+        "Mach number at max q": "0.999",
+        "burnout speed [km/s]": "5.737",
+        "burnout flight-path angle [deg]": "9.154",
+        "burnout altitude [km]": "110.324",
+        "burnout downrange [km]": "318.364",
+        "drag loss [km/s]": "0.298",
+        "gravity loss [km/s]": "1.410",
+        "max q [kPa]": "15.8",
+        "time of max q [s]": "66.6",
+    }),
+)
+"""Example 13.3: the rocket of Example 13.2 on a gravity turn, as the text states it.
+
+Diameter 5 m, C_D = 0.5, pitchover at 130 m to gamma_0 = 89.85 deg; the text of
+this example gives the thrust as 933.913 kN (Example 13.2 prints 933.91 kN for
+the same engine: :data:`EXAMPLE_13_2` keeps that). ``printed`` holds the twelve
+lines of the example's program output, keyed like
+:meth:`rocketlib.GravityTurnResult.in_chapter_units`, and the max-q figures
+quoted with Fig. 13.3 (15.8 kPa at 66.6 s).
+"""
+
+_M0_PROGRAM = 149_912 * 0.4536  # 149,912 lb in kg: 68,000.08 kg
+
+EXAMPLE_13_3_PROGRAM = GravityTurnVehicle(
+    m0=_M0_PROGRAM,
+    mass_ratio=7.0,
+    isp=390.0,
+    thrust=1.4 * _M0_PROGRAM * G0,
+    diameter=196.85 * 0.0254,  # 196.85 in: 4.99999 m
+    drag_coefficient=0.5,
+    pitchover_altitude=130.0,
+    pitchover_angle_deg=89.85,
+    printed=EXAMPLE_13_3.printed,
+)
+"""Example 13.3's vehicle as the chapter's program (Appendix D.53) had it.
+
+The program worked in imperial units: m0 = 149,912 lb = 68,000.08 kg, d = 196.85 in
+= 4.99999 m, and the thrust T = 1.4 m0 g0 (933.913 kN). With these inputs and the
+chapter's rkf45 our ascent reproduces every printed line of the example to its
+last digit; with the text's rounded inputs (:data:`EXAMPLE_13_3`) it lands within
+a few units of it. ``printed`` is the same as :data:`EXAMPLE_13_3`'s.
+"""
+
+
+# ---------------------------------------------------------------------------------------------
+# Restricted staging: Examples 13.4 and 13.5, Problem 13.4
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RestrictedStagingData:
+    """Similar stages given by their common ratios (Section 13.5).
+
+    Attributes
+    ----------
+    stage_counts : tuple of int
+        The numbers of stages the example works out.
+    isp : float
+        Common specific impulse [s].
+    structural_ratio : float
+        Common structural ratio eps [-].
+    payload_fraction : float
+        Overall payload fraction pi_PL = m_PL / m0 [-].
+    payload_mass : float
+        Payload mass m_PL [kg].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    stage_counts: tuple[int, ...]
+    isp: float
+    structural_ratio: float
+    payload_fraction: float
+    payload_mass: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def restricted_staging_inputs(self, n_stages=None) -> dict:
+        """Keyword arguments of :func:`rocketlib.restricted_staging`.
+
+        Parameters
+        ----------
+        n_stages : int, optional
+            One of :attr:`stage_counts`; default the last (the example's own case).
+        """
+        if n_stages is None:
+            n_stages = self.stage_counts[-1]
+        if n_stages not in self.stage_counts:
+            raise ValueError(f"n_stages must be one of {self.stage_counts}, got {n_stages!r}")
+        return {"n_stages": n_stages, "isp": self.isp, "structural_ratio": self.structural_ratio,
+                "payload_fraction": self.payload_fraction, "payload_mass": self.payload_mass}
+
+    def limit_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.burnout_velocity_limit`, Eq. (13.61)."""
+        return {"isp": self.isp, "structural_ratio": self.structural_ratio,
+                "payload_fraction": self.payload_fraction}
+
+
+EXAMPLE_13_4 = RestrictedStagingData(
+    stage_counts=(1, 2),
+    isp=350.0,
+    structural_ratio=0.15,
+    payload_fraction=0.05,
+    payload_mass=10_000.0,
+    printed=_printed(**{
+        "1-stage burnout speed [km/s]": "5.657",
+        "1-stage total mass [kg]": ("200,000", 1),
+        "1-stage empty mass [kg]": ("28,500", 1),
+        "1-stage propellant mass [kg]": ("161,500", 1),
+        "2-stage burnout speed [km/s]": "7.407",
+        "2-stage empty mass 1 [kg]": ("23,292", 1),
+        "2-stage empty mass 2 [kg]": ("5208", 1),
+        "2-stage propellant mass 1 [kg]": ("131,990", 10),
+        "2-stage propellant mass 2 [kg]": ("29,513", 1),
+        "2-stage second stage share of total mass [%]": "22.4",
+    }),
+)
+"""Example 13.4: one and two similar stages (Isp 350 s, eps 0.15, pi_PL 0.05, m_PL 10 t).
+
+``restricted_staging_inputs(1)`` is the single stage (a), ``restricted_staging_inputs(2)``
+the two-stage vehicle (b). ``printed`` holds the boxed answers and the 22.4 %
+share of the second stage with its payload in the total mass.
+"""
+
+EXAMPLE_13_5 = RestrictedStagingData(
+    stage_counts=(3,),
+    isp=EXAMPLE_13_4.isp,
+    structural_ratio=EXAMPLE_13_4.structural_ratio,
+    payload_fraction=EXAMPLE_13_4.payload_fraction,
+    payload_mass=EXAMPLE_13_4.payload_mass,
+    printed=_printed(**{
+        "burnout speed [km/s]": "7.928",
+        "empty mass 1 [kg]": ("18,948", 1),
+        "empty mass 2 [kg]": ("6980", 1),
+        "empty mass 3 [kg]": ("2572", 1),
+        "propellant mass 1 [kg]": ("107,370", 10),
+        "propellant mass 2 [kg]": ("39,556", 1),
+        "propellant mass 3 [kg]": ("14,573", 1),
+        "limit burnout speed [km/s]": "8.743",
+    }),
+)
+"""Example 13.5: Example 13.4's data with three similar stages.
+
+``printed`` also holds the limit of Eq. (13.61) for the same data, 8.743 km/s,
+which the chapter works out after Eq. (13.61) (``limit_inputs()``).
+"""
+
+
+@dataclass(frozen=True)
+class SimilarStagesVehicle:
+    """Similar stages given by the vehicle's total masses (Problem 13.4).
+
+    Attributes
+    ----------
+    n_stages : int
+        Number of stages N.
+    isp : float
+        Common specific impulse [s].
+    total_mass : float
+        Liftoff mass m0 [kg].
+    empty_mass : float
+        Empty mass of all stages together [kg].
+    payload_mass : float
+        Payload mass m_PL [kg].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    n_stages: int
+    isp: float
+    total_mass: float
+    empty_mass: float
+    payload_mass: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    @property
+    def structural_ratio(self) -> float:
+        """Common eps = empty / (total - payload), Eq. (13.34) for the whole vehicle [-]."""
+        return self.empty_mass / (self.total_mass - self.payload_mass)
+
+    @property
+    def payload_fraction(self) -> float:
+        """pi_PL = m_PL / m0, Eq. (13.40) [-]."""
+        return self.payload_mass / self.total_mass
+
+    def restricted_staging_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.restricted_staging`."""
+        return {"n_stages": self.n_stages, "isp": self.isp,
+                "structural_ratio": self.structural_ratio,
+                "payload_fraction": self.payload_fraction, "payload_mass": self.payload_mass}
+
+
+PROBLEM_13_4 = SimilarStagesVehicle(
+    n_stages=3,
+    isp=310.0,
+    total_mass=150_000.0,
+    empty_mass=20_000.0,
+    payload_mass=10_000.0,
+    printed=_printed(**{"mass ratio": "2.04", "delta-v [km/s]": "6.50"}),
+)
+"""Problem 13.4: three similar stages, Isp 310 s, 150 t in all of which 20 t is empty
+mass, and a 10 t payload. The stage masses it asks for have no printed answer."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Optimal staging: Example 13.7, Problem 13.6
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class OptimalStagingData:
+    """Stages to be sized for the lightest vehicle (Section 13.6).
+
+    Attributes
+    ----------
+    burnout_velocity : float
+        Required burnout speed [m/s].
+    isp : tuple of float
+        Specific impulse of each stage, stage 1 first [s].
+    structural_ratio : tuple of float
+        Structural ratio of each stage, stage 1 first [-].
+    payload_mass : float
+        Payload mass m_PL [kg].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    burnout_velocity: float
+    isp: tuple[float, ...]
+    structural_ratio: tuple[float, ...]
+    payload_mass: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def optimal_staging_inputs(self, **overrides) -> dict:
+        """Keyword arguments of :func:`rocketlib.optimal_staging` (``burnout_velocity`` first).
+
+        Parameters
+        ----------
+        **overrides
+            Values to use instead of the example's, e.g. ``burnout_velocity=12e3``.
+        """
+        inputs = {"burnout_velocity": self.burnout_velocity, "isp": self.isp,
+                  "structural_ratio": self.structural_ratio, "payload_mass": self.payload_mass}
+        inputs.update(overrides)
+        return inputs
+
+
+EXAMPLE_13_7 = OptimalStagingData(
+    burnout_velocity=10e3,
+    isp=(400.0, 350.0, 300.0),
+    structural_ratio=(0.10, 0.15, 0.20),
+    payload_mass=5000.0,
+    printed=_printed(**{
+        "exhaust velocity 1 [km/s]": "3.924",
+        "exhaust velocity 2 [km/s]": "3.434",
+        "exhaust velocity 3 [km/s]": "2.943",
+        "eta [s/km]": "0.4668",
+        "mass ratio 1": "4.541",
+        "mass ratio 2": "2.507",
+        "mass ratio 3": "1.361",
+        "step mass 1 [kg]": ("165,700", 100),
+        "step mass 2 [kg]": ("18,070", 10),
+        "step mass 3 [kg]": ("2477", 1),
+        "total mass [kg]": ("191,200", 100),
+        "empty mass 1 [kg]": ("16,570", 10),
+        "empty mass 2 [kg]": ("2710", 1),
+        "empty mass 3 [kg]": "495.4",
+        "propellant mass 1 [kg]": ("149,100", 100),
+        "propellant mass 2 [kg]": ("15,360", 10),
+        "propellant mass 3 [kg]": ("1982", 1),
+        "payload ratio 1": "0.1542",
+        "payload ratio 2": "0.4139",
+        "payload ratio 3": "2.018",
+        "payload fraction": "0.0262",
+        "second-order check 1": "0.4541",
+        "second-order check 2": "0.3761",
+        "second-order check 3": "0.2721",
+    }),
+)
+"""Example 13.7: the lightest three-stage vehicle for 5000 kg at 10 km/s.
+
+Stages 400/350/300 s with structural ratios 0.10/0.15/0.20. ``printed`` holds
+every number of the worked solution: the exhaust velocities, eta (in s/km, as
+printed), the mass ratios, step, empty and propellant masses (four significant
+figures), payload ratios, payload fraction and the Eq. (13.93) checks.
+"""
+
+PROBLEM_13_6 = OptimalStagingData(
+    burnout_velocity=6.2e3,
+    isp=(300.0, 235.0),
+    structural_ratio=(0.2, 0.3),
+    payload_mass=10.0,
+    printed=_printed(**{"total mass [kg]": ("1125", 1)}),
+)
+"""Problem 13.6: the lightest two-stage vehicle for a 10 kg payload at 6.2 km/s
+(stages 300 s / 0.2 and 235 s / 0.3)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Problems 13.1-13.3 and 13.5
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class StagedSoundingData:
+    """A staged sounding rocket with coasts between its burns.
+
+    Attributes
+    ----------
+    stages : tuple of SoundingStage
+        The stages in firing order, stage 1 first.
+    payload_mass : float
+        Payload above the last stage [kg].
+    coast_times : tuple of float
+        Delay between each burnout and the next ignition [s].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    stages: tuple[SoundingStage, ...]
+    payload_mass: float
+    coast_times: tuple[float, ...]
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def staged_sounding_rocket_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.staged_sounding_rocket`."""
+        return {"stages": self.stages, "payload_mass": self.payload_mass,
+                "coast_times": self.coast_times}
+
+
+PROBLEM_13_1 = StagedSoundingData(
+    stages=(
+        SoundingStage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
+        SoundingStage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
+    ),
+    payload_mass=100.0,
+    coast_times=(3.0,),
+)
+"""The course's own Problem 13.1: a two-stage solid sounding rocket, our data.
+
+Our copy of the chapter lacks the data table of its Problem 13.1 (only the 3 s
+coast and the answer, 322 km, survive), so the course poses a problem of the same
+kind with its own stages: 450 + 150 kg at 230 s and 30 kg/s, then 100 + 50 kg at
+240 s and 5 kg/s, a 100 kg payload and the 3 s coast. No printed answer applies.
+"""
+
+
+@dataclass(frozen=True)
+class LaunchVehicle:
+    """Stages of given masses launched due east into a circular orbit (Problem 13.2).
+
+    Attributes
+    ----------
+    stages : tuple of Stage
+        The stages in firing order, stage 1 first.
+    orbit_altitude : float
+        Altitude of the circular target orbit [m].
+    latitude_deg : float
+        Latitude of the launch site [deg].
+    losses : float
+        Total drag and gravity loss [m/s].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    stages: tuple[Stage, ...]
+    orbit_altitude: float
+    latitude_deg: float
+    losses: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def launch_delta_v_inputs(self, **overrides) -> dict:
+        """Keyword arguments of :func:`rocketlib.launch_delta_v` (e.g. ``latitude_deg=5.2``)."""
+        inputs = {"orbit_altitude": self.orbit_altitude, "latitude_deg": self.latitude_deg,
+                  "losses": self.losses}
+        inputs.update(overrides)
+        return inputs
+
+
+PROBLEM_13_2 = LaunchVehicle(
+    stages=(
+        Stage(propellant_mass=2 * 450e3, empty_mass=2 * (525e3 - 450e3), isp=290.0),
+        Stage(propellant_mass=600e3, empty_mass=30e3, isp=450.0),
+    ),
+    orbit_altitude=300e3,
+    latitude_deg=28.5,
+    losses=2e3,
+    printed=_printed(**{"payload mass [kg]": ("114,000", 1000)}),
+)
+"""Problem 13.2: two 525 t solid boosters (450 t propellant each, 290 s) then a 450 s
+stage (600 t propellant, 30 t dry), due east from Kennedy Space Center (28.5 deg)
+to a 300 km orbit with 2 km/s of losses."""
+
+
+@dataclass(frozen=True)
+class RoundTripData:
+    """A vehicle fuelled for a round trip that leaves its payload at the far end.
+
+    Attributes
+    ----------
+    delta_v_out, delta_v_back : float
+        Delta-v of the outbound and the return leg [m/s].
+    isp : float
+        Specific impulse [s].
+    payload_mass : float
+        Payload delivered [kg].
+    propellant_ratio : float
+        Outbound propellant over return propellant [-].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    delta_v_out: float
+    delta_v_back: float
+    isp: float
+    payload_mass: float
+    propellant_ratio: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def round_trip_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.round_trip_vehicle`."""
+        return {"delta_v_out": self.delta_v_out, "delta_v_back": self.delta_v_back,
+                "isp": self.isp, "payload_mass": self.payload_mass,
+                "propellant_ratio": self.propellant_ratio}
+
+
+PROBLEM_13_3 = RoundTripData(
+    delta_v_out=4.22e3,
+    delta_v_back=4.22e3,
+    isp=450.0,
+    payload_mass=3500.0,
+    propellant_ratio=4.0,
+    printed=_printed(**{"empty mass [kg]": ("2733", 1)}),
+)
+"""Problem 13.3: a LEO-GEO tug, 4.22 km/s each way, Isp 450 s, 3500 kg payload, four
+times as much propellant out as back."""
+
+
+def _problem_13_5_z(x, y):
+    """z = (x + y)^2, the function of Problem 13.5."""
+    return (x + y) ** 2
+
+
+@dataclass(frozen=True)
+class ConstrainedExtremumProblem:
+    """A function to make stationary on a circle (Section 13.6.1).
+
+    Attributes
+    ----------
+    function : callable
+        f(x, y), taking and returning numpy arrays.
+    center : tuple of float
+        Centre (a, b) of the circle.
+    radius : float
+        Its radius.
+    printed : Mapping[str, Printed]
+        The chapter's printed answers.
+    """
+
+    function: Callable
+    center: tuple[float, float]
+    radius: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def extrema_on_circle_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.extrema_on_circle`."""
+        return {"function": self.function, "center": self.center, "radius": self.radius}
+
+
+PROBLEM_13_5 = ConstrainedExtremumProblem(
+    function=_problem_13_5_z,
+    center=(1.0, 0.0),
+    radius=1.0,
+    printed=_printed(**{
+        "z local max": "0.1716", "x at z local max": "0.2929", "y at z local max": "-0.7071",
+        "z max": "5.828", "x at z max": "1.707", "y at z max": "0.7071",
+        "z min": "0",
+    }),
+)
+"""Problem 13.5: the stationary values of z = (x + y)^2 on the circle (x - 1)^2 + y^2 = 1.
+
+The chapter lists three values: 0.1716 at (0.2929, -0.7071), 5.828 at (1.707, 0.7071)
+and 0 at (0, 0) and (1, -1). Along the circle the first is a local maximum (the key
+"z local max"), the second the largest value and 0 the smallest.
+"""

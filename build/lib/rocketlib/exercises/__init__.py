@@ -1,0 +1,55 @@
+"""The course's exercises and a self-check that never gives the answer away.
+
+Every exercise has an id, a one-line title, the question, and one or more
+*parts*, each a number with an SI unit and a stated tolerance. Ids:
+
+* ``"P13.n"``: the chapter's Problem 13.n (``"P13.1"`` is our own problem of the
+  same kind, the chapter's data table being missing from our copy);
+* ``"E13.s.k"``: our exercise k on Section 13.s.
+
+:func:`check` compares a student's answer with rocketlib's own solution::
+
+    from rocketlib.exercises import check
+    check("E13.2.2", 7.5, unit="km/s")           # one part: a number
+    check("E13.2.2", (7.5, "km/s"))              # ... or a (number, unit) pair
+    check("P13.4", {"n": 2.04, "delta_v": 6500})  # several parts: a dict by part name
+    check("P13.4", {"delta_v": (6.50, "km/s")})   # a part with its own unit
+
+``list_exercises(section="13.4")`` shows the ids and titles of a section, and
+``print(EXERCISES["P13.4"])`` the question.
+
+The package has three layers: :mod:`~rocketlib.exercises.model` (parts, exercises,
+verdicts, units), :mod:`~rocketlib.exercises.registry` (the ``@exercise``
+decorator and :data:`EXERCISES`) and :mod:`~rocketlib.exercises.checker`
+(:func:`check`); the exercises themselves are written once each, in
+:mod:`~rocketlib.exercises.catalogue`.
+"""
+
+from rocketlib.exercises import catalogue as _catalogue  # noqa: F401  (registers the exercises)
+from rocketlib.exercises.checker import check
+from rocketlib.exercises.model import UNITS, CheckResult, Exercise, ExerciseList, Part, PartCheck
+from rocketlib.exercises.registry import EXERCISES, exercise, list_exercises
+
+__all__ = [
+    "EXERCISES",
+    "UNITS",
+    "CheckResult",
+    "Exercise",
+    "ExerciseList",
+    "Part",
+    "PartCheck",
+    "check",
+    "exercise",
+    "glue_exercises",
+    "list_exercises",
+]
+
+
+def glue_exercises(section):
+    """Glue a section's exercise texts for its page: :func:`rocketlib.book.glue_exercises`.
+
+    Kept here because the exercise pages import it from this package.
+    """
+    from rocketlib.book import glue_exercises as glue
+
+    return glue(section)

@@ -1,0 +1,619 @@
+"""Every exercise of the course, in one place: each is a decorated solver.
+
+To add an exercise, add one ``@exercise(...)`` block to the section it belongs to
+(see CONTRIBUTING.md, "Adding an exercise"): the id, section, title, question and
+parts are written there once, with the function that solves it with rocketlib.
+The chapter's own problems come first in their section; the chapter's data
+come from :mod:`rocketlib.examples`.
+"""
+
+import math
+
+from scipy.optimize import brentq
+
+from rocketlib.constants import ATM, G0, R_EARTH
+from rocketlib.examples import (
+    EXAMPLE_13_3,
+    EXAMPLE_13_7,
+    PROBLEM_13_1,
+    PROBLEM_13_2,
+    PROBLEM_13_3,
+    PROBLEM_13_4,
+    PROBLEM_13_5,
+    PROBLEM_13_6,
+)
+from rocketlib.exercises.model import Part
+from rocketlib.exercises.registry import exercise
+from rocketlib.lagrange import extrema_on_circle
+from rocketlib.orbits import launch_delta_v
+from rocketlib.performance import (
+    burn_time,
+    propellant_fraction,
+    round_trip_vehicle,
+    staged_sounding_rocket,
+)
+from rocketlib.staging import (
+    Stage,
+    burnout_velocity_limit,
+    optimal_staging,
+    payload_for_delta_v,
+    payload_ratio,
+    restricted_staging,
+)
+from rocketlib.thrust import effective_exhaust_velocity, specific_impulse, thrust
+from rocketlib.trajectory import (
+    flight_path_angle_rate,
+    gravity,
+    pitchover_angle_for,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
+    simulate_gravity_turn,
+    size_for_orbit,
+)
+
+# Example 13.3's vehicle (the gravity-turn explorer of Fig. 13.3 starts with it).
+_EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 13.2
+# ---------------------------------------------------------------------------------------------
+
+@exercise(
+    "E13.2.1",
+    section="13.2",
+    title="How fast the flight path turns over at a given state",
+    question=(
+        "A vehicle climbs at 250 m/s with a flight-path angle of 80 deg at 5 km altitude. "
+        "What is dgamma/dt, in deg/s (Eq. 13.7, g from Eq. 1.36)?"
+    ),
+    parts=(Part("gamma_rate", "rate of change of the flight-path angle", "deg/s"),),
+)
+def _e13_2_1():
+    return {"gamma_rate": flight_path_angle_rate(250.0, 80.0, 5e3)}
+
+
+@exercise(
+    "E13.2.2",
+    section="13.2",
+    title="The speed at which gravity stops turning the path at 250 km",
+    question=(
+        "At 250 km altitude, at what speed does the flight-path angle stay constant, "
+        "for any angle short of vertical (Eq. 13.7 with g from Eq. 1.36)?"
+    ),
+    parts=(Part("speed", "speed with dgamma/dt = 0", "m/s", rel_tol=0.005),),
+)
+def _e13_2_2():
+    h = 250e3
+    return {"speed": math.sqrt(gravity(h) * (R_EARTH + h))}
+
+
+@exercise(
+    "E13.2.3",
+    section="13.2",
+    title="The speed that gives a prescribed turning rate",
+    question=(
+        "At 50 km altitude and a flight-path angle of 30 deg, at what speed does the path "
+        "turn down at 0.1 deg/s (dgamma/dt = -0.1 deg/s)?"
+    ),
+    parts=(Part("speed", "speed", "m/s"),),
+)
+def _e13_2_3():
+    def excess(v):
+        return flight_path_angle_rate(v, 30.0, 50e3) + 0.1
+
+    return {"speed": brentq(excess, 1.0, math.sqrt(gravity(50e3) * (R_EARTH + 50e3)))}
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 13.3
+# ---------------------------------------------------------------------------------------------
+
+@exercise(
+    "E13.3.1",
+    section="13.3",
+    title="Effective exhaust velocity at sea level and in vacuum",
+    question=(
+        "An engine ejects 250 kg/s at 2800 m/s relative to the nozzle, whose exit (area "
+        "1.2 m^2) is at 70 kPa. Find the effective exhaust velocity (a) at sea level "
+        "(101.325 kPa) and (b) in vacuum."
+    ),
+    parts=(
+        Part("c_sea_level", "effective exhaust velocity at sea level", "m/s", rel_tol=0.005,
+             kind="exhaust velocity"),
+        Part("c_vacuum", "effective exhaust velocity in vacuum", "m/s", rel_tol=0.005,
+             kind="exhaust velocity"),
+    ),
+)
+def _e13_3_1():
+    return {
+        "c_sea_level": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2),
+        "c_vacuum": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2),
+    }
+
+
+@exercise(
+    "E13.3.2",
+    section="13.3",
+    title="Specific impulse from thrust and flow, and the burn time",
+    question=(
+        "An engine gives 1.8 MN of thrust while consuming 540 kg/s of propellant. Find "
+        "(a) its specific impulse and (b) how long it can fire on 97.2 t of propellant."
+    ),
+    parts=(
+        Part("isp", "specific impulse", "s", rel_tol=0.005, kind="specific impulse"),
+        Part("burn_time", "burn time", "s", rel_tol=0.005),
+    ),
+)
+def _e13_3_2():
+    return {"isp": specific_impulse(1.8e6, 540.0), "burn_time": 97.2e3 / 540.0}
+
+
+@exercise(
+    "E13.3.3",
+    section="13.3",
+    title="How much thrust the engine of E13.3.1 gains from sea level to vacuum",
+    question=(
+        "For the engine of E13.3.1, by how much is the thrust in vacuum larger than the "
+        "thrust at sea level?"
+    ),
+    parts=(Part("thrust_gain", "thrust gain", "N", rel_tol=0.005),),
+)
+def _e13_3_3():
+    vacuum = thrust(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2)
+    return {"thrust_gain": vacuum - thrust(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 13.4
+# ---------------------------------------------------------------------------------------------
+
+@exercise(
+    "P13.1",
+    section="13.4",
+    title="Two-stage sounding rocket with a coast between the stages (our data)",
+    question=(
+        "A two-stage solid sounding rocket flies straight up. Stage 1: 450 kg of propellant, "
+        "150 kg empty, Isp 230 s, burning 30 kg/s. Stage 2: 100 kg of propellant, 50 kg "
+        "empty, Isp 240 s, burning 5 kg/s. The payload is 100 kg. Stage 1 is dropped at its "
+        "burnout and stage 2 ignites 3 s later. With no drag and g = g0 throughout, find (a) "
+        "the speed at second-stage burnout and (b) the greatest height reached."
+    ),
+    parts=(
+        Part("burnout_speed", "speed at second-stage burnout", "m/s"),
+        Part("max_altitude", "maximum altitude", "m"),
+    ),
+)
+def _p13_1():
+    r = staged_sounding_rocket(**PROBLEM_13_1.staged_sounding_rocket_inputs())
+    return {"burnout_speed": r.burnout_speeds[1], "max_altitude": r.max_altitude}
+
+
+@exercise(
+    "P13.2",
+    section="13.4",
+    title="Payload of a two-stage launcher to a 300 km orbit from Kennedy Space Center",
+    question=(
+        "Stage 1 is a pair of solid boosters, each of 525,000 kg of which 450,000 kg is "
+        "propellant, Isp 290 s. Stage 2 has two liquid engines, Isp 450 s, with 600,000 kg of "
+        "propellant and a dry mass of 30,000 kg. Launched due east from Kennedy Space Center "
+        "(latitude 28.5 deg) into a 300 km circular orbit, with 2 km/s of drag and gravity "
+        "losses, how much payload does it carry? Take mu = 398,600 km^3/s^2, R_E = 6378 km, "
+        "omega_E = 7.2921e-5 rad/s, and let the stages fire one after the other."
+    ),
+    parts=(Part("payload_mass", "payload mass", "kg"),),
+    printed="114,000 kg",
+)
+def _p13_2():
+    dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
+    return {"payload_mass": payload_for_delta_v(dv, PROBLEM_13_2.stages)}
+
+
+@exercise(
+    "E13.4.1",
+    section="13.4",
+    title="Propellant fraction and burn time of an upper stage",
+    question=(
+        "An upper stage with Isp = 320 s must add 3.2 km/s in field-free space. Its "
+        "thrust-to-weight ratio at ignition (weight m0 g0) is 0.8. Find (a) the fraction of "
+        "its initial mass that is propellant and (b) its burn time."
+    ),
+    parts=(
+        Part("propellant_fraction", "propellant fraction", rel_tol=0.005),
+        Part("burn_time", "burn time", "s"),
+    ),
+)
+def _e13_4_1():
+    fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
+    n = 1 / (1 - fraction)  # Eq. (13.29)
+    return {"propellant_fraction": fraction,
+            "burn_time": burn_time(320.0, mass_ratio=n, thrust_to_weight=0.8)}
+
+
+@exercise(
+    "E13.4.2",
+    section="13.4",
+    title="Pitchover angle for a horizontal burnout",
+    question=(
+        "The vehicle of Example 13.3 now starts its pitchover higher, at 300 m instead of "
+        "130 m. What initial flight-path angle gamma_0 makes it burn out flying "
+        "horizontally (gamma = 0)?"
+    ),
+    parts=(Part("pitchover_angle", "pitchover angle", "deg", rel_tol=0.0, abs_tol=1e-3),),
+)
+def _e13_4_2():
+    return {"pitchover_angle": pitchover_angle_for(0.0, pitchover_altitude=300.0,
+                                                   **_EXAMPLE_13_3)}
+
+
+@exercise(
+    "E13.4.3",
+    section="13.4",
+    title="Burnout altitude change for a 0.01 deg change of pitchover angle",
+    question=(
+        "For the vehicle of Example 13.3, by how much does the burnout altitude change when "
+        "gamma_0 is lowered from 89.85 deg to 89.84 deg? (Give a loss as a negative number.)"
+    ),
+    parts=(Part("altitude_change", "change of burnout altitude", "m", rel_tol=0.02),),
+)
+def _e13_4_3():
+    before = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.85)
+    after = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.84)
+    return {"altitude_change": after.burnout_altitude - before.burnout_altitude}
+
+
+@exercise(
+    "E13.4.4",
+    section="13.4",
+    title="Read the gravity-turn explorer: a steeper and a shallower pitchover",
+    question=(
+        "In the gravity-turn explorer (Fig. 13.3), keep the chapter's vehicle. (a) Set the "
+        "pitchover angle to 89.90 deg and read the burnout altitude. (b) Set it to 89.80 deg "
+        "and read the maximum dynamic pressure."
+    ),
+    parts=(
+        Part("burnout_altitude", "burnout altitude at gamma_0 = 89.90 deg", "m",
+             rel_tol=0.03),
+        Part("max_q", "maximum dynamic pressure at gamma_0 = 89.80 deg", "Pa", rel_tol=0.03),
+    ),
+    figure="Fig. 13.3",
+)
+def _e13_4_4():
+    steep = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.90)
+    shallow = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.80)
+    return {"burnout_altitude": steep.burnout_altitude, "max_q": shallow.max_q}
+
+
+@exercise(
+    "E13.4.5",
+    section="13.4",
+    title="What a launch site near the equator is worth",
+    question=(
+        "Launch the vehicle of Problem 13.2 due east from Kourou (latitude 5.2 deg) instead "
+        "of Kennedy Space Center, with the same orbit and losses. How much more payload "
+        "does it carry?"
+    ),
+    parts=(Part("payload_gain", "extra payload", "kg", rel_tol=0.02),),
+)
+def _e13_4_5():
+    def payload(latitude_deg):
+        dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
+        return payload_for_delta_v(dv, PROBLEM_13_2.stages)
+
+    return {"payload_gain": payload(5.2) - payload(PROBLEM_13_2.latitude_deg)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 13.5
+# ---------------------------------------------------------------------------------------------
+
+@exercise(
+    "P13.3",
+    section="13.5",
+    title="Empty mass of a reusable LEO-to-GEO tug",
+    question=(
+        "A tug based in low earth orbit is refuelled before each trip, takes a 3500 kg payload "
+        "to geostationary orbit, leaves it there and returns. Each leg needs 4.22 km/s; "
+        "Isp = 450 s; the outbound leg burns four times the propellant of the return leg. "
+        "Find the tug's empty mass."
+    ),
+    parts=(Part("empty_mass", "empty mass of the tug", "kg"),),
+    printed="2733 kg",
+)
+def _p13_3():
+    return {"empty_mass": round_trip_vehicle(**PROBLEM_13_3.round_trip_inputs()).empty_mass}
+
+
+@exercise(
+    "P13.4",
+    section="13.5",
+    title="Three similar stages: mass ratio, delta-v and every stage mass",
+    question=(
+        "Three similar stages (same Isp = 310 s, structural ratio and payload ratio) make up "
+        "a 150,000 kg vehicle with 20,000 kg of empty mass in all and a 10,000 kg payload. "
+        "Find (a) the common mass ratio n and the total delta-v, (b) the propellant mass, "
+        "(c) the empty mass and (d) the initial mass m0 of each stage."
+    ),
+    parts=(
+        Part("n", "common mass ratio", rel_tol=0.005),
+        Part("delta_v", "total delta-v", "m/s", rel_tol=0.005),
+        *(Part(f"m_p{i}", f"propellant mass of stage {i}", "kg") for i in (1, 2, 3)),
+        *(Part(f"m_E{i}", f"empty mass of stage {i}", "kg") for i in (1, 2, 3)),
+        *(Part(f"m0_{i}", f"initial mass of stage {i}", "kg") for i in (1, 2, 3)),
+    ),
+    printed="n = 2.04, delta-v = 6.50 km/s",
+)
+def _p13_4():
+    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
+    answers = {"n": r.mass_ratio, "delta_v": r.burnout_velocity}
+    for i in range(3):
+        answers[f"m_p{i + 1}"] = r.propellant_masses[i]
+        answers[f"m_E{i + 1}"] = r.empty_masses[i]
+        answers[f"m0_{i + 1}"] = r.initial_masses[i]
+    return answers
+
+
+@exercise(
+    "E13.5.1",
+    section="13.5",
+    title="When another similar stage stops paying",
+    question=(
+        "Similar stages have Isp = 300 s and structural ratio 0.10; the payload fraction is "
+        "0.02. What is the smallest number of stages N for which adding a stage raises the "
+        "burnout speed by less than 1 %?"
+    ),
+    parts=(Part("n_stages", "number of stages", integer=True),),
+)
+def _e13_5_1():
+    def speed(n):
+        return restricted_staging(n, isp=300.0, structural_ratio=0.10, payload_fraction=0.02,
+                                  payload_mass=1.0).burnout_velocity
+
+    n = 1
+    while speed(n + 1) >= 1.01 * speed(n):
+        n += 1
+    return {"n_stages": n}
+
+
+@exercise(
+    "E13.5.2",
+    section="13.5",
+    title="The specific impulse that makes single-stage-to-orbit possible",
+    question=(
+        "A single stage with structural ratio 0.08 and payload fraction 0.02 must reach "
+        "9.3 km/s (orbit plus losses). What is the smallest specific impulse that does it?"
+    ),
+    parts=(Part("isp", "minimum specific impulse", "s", rel_tol=0.005,
+                kind="specific impulse"),),
+)
+def _e13_5_2():
+    # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
+    per_second = restricted_staging(1, isp=1.0, structural_ratio=0.08, payload_fraction=0.02,
+                                    payload_mass=1.0).burnout_velocity
+    return {"isp": 9.3e3 / per_second}
+
+
+@exercise(
+    "E13.5.3",
+    section="13.5",
+    title="Read the payload-ratio chart backwards",
+    question=(
+        "In the payload-ratio explorer (Fig. 13.4), on the curve for structural ratio 0.10, "
+        "read the payload ratio lambda at which the burnout speed is 1.5 Isp g0."
+    ),
+    parts=(Part("payload_ratio", "payload ratio", rel_tol=0.05),),
+    figure="Fig. 13.4",
+)
+def _e13_5_3():
+    return {"payload_ratio": payload_ratio(math.exp(1.5), 0.10)}
+
+
+@exercise(
+    "E13.5.4",
+    section="13.5",
+    title="Read the stage-count chart: stages for 12 km/s and the limit",
+    question=(
+        "In the stage-count explorer (Fig. 13.8), set Isp = 400 s, payload fraction 0.02 and "
+        "structural ratio 0.10. (a) How many similar stages are needed to reach 12 km/s? "
+        "(b) What burnout speed do the points approach as N grows?"
+    ),
+    parts=(
+        Part("n_stages", "fewest stages reaching 12 km/s", integer=True),
+        Part("speed_limit", "limiting burnout speed", "m/s", rel_tol=0.02),
+    ),
+    figure="Fig. 13.8",
+)
+def _e13_5_4():
+    n = 1
+    while restricted_staging(n, isp=400.0, structural_ratio=0.10, payload_fraction=0.02,
+                              payload_mass=1.0).burnout_velocity < 12e3:
+        n += 1
+    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, structural_ratio=0.10,
+                                                                 payload_fraction=0.02)}
+
+
+@exercise(
+    "E13.5.5",
+    section="13.5",
+    title="The payload fraction that caps any number of stages at 9 km/s",
+    question=(
+        "Similar stages have Isp = 330 s and structural ratio 0.10. At what payload fraction "
+        "is 9 km/s the limit that no number of stages can exceed?"
+    ),
+    parts=(Part("payload_fraction", "payload fraction"),),
+)
+def _e13_5_5():
+    # Eq. (13.61) solved for the payload fraction
+    return {"payload_fraction": math.exp(-9e3 / (330.0 * G0 * (1 - 0.10)))}
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 13.6
+# ---------------------------------------------------------------------------------------------
+
+@exercise(
+    "P13.5",
+    section="13.6",
+    title="Extrema of (x + y)^2 on a circle by Lagrange multipliers",
+    question=(
+        "Find the stationary values of z = (x + y)^2 for points on the circle "
+        "(x - 1)^2 + y^2 = 1: the largest, the smallest, and the one left over (a local "
+        "maximum along the circle)."
+    ),
+    parts=(
+        Part("z_max", "largest value of z", rel_tol=0.005),
+        Part("z_local_max", "value of z at the other maximum", rel_tol=0.005),
+        Part("z_min", "smallest value of z", rel_tol=0.0, abs_tol=1e-3),
+    ),
+    printed=(
+        "z = 0.1716 at (0.2929, -0.7071); z = 5.828 at (1.707, 0.7071); "
+        "z = 0 at (0, 0) and (1, -1)"
+    ),
+)
+def _p13_5():
+    found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
+    maxima = sorted(e.value for e in found if e.kind == "maximum")
+    minimum = min(e.value for e in found if e.kind == "minimum")
+    return {"z_max": maxima[-1], "z_local_max": maxima[0], "z_min": minimum}
+
+
+@exercise(
+    "P13.6",
+    section="13.6",
+    title="Lightest two-stage vehicle for a 10 kg payload at 6.2 km/s",
+    question=(
+        "Stage 1 has Isp = 300 s and structural ratio 0.2, stage 2 Isp = 235 s and 0.3. "
+        "Find the smallest total mass that takes a 10 kg payload to 6.2 km/s in field-free "
+        "space."
+    ),
+    parts=(Part("total_mass", "optimum total mass", "kg", rel_tol=0.005),),
+    printed="1125 kg",
+)
+def _p13_6():
+    return {"total_mass": optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).total_mass}
+
+
+@exercise(
+    "E13.6.1",
+    section="13.6",
+    title="Optimal split of a kerosene first stage and a hydrogen second stage",
+    question=(
+        "Stage 1: Isp = 300 s, structural ratio 0.10; stage 2: Isp = 450 s, structural ratio "
+        "0.15. Find the lightest vehicle that takes 5000 kg to 9 km/s in field-free space: "
+        "(a) its total mass, (b) the mass ratio of stage 1."
+    ),
+    parts=(
+        Part("total_mass", "total mass", "kg", rel_tol=0.005),
+        Part("n1", "mass ratio of stage 1", rel_tol=0.005),
+    ),
+)
+def _e13_6_1():
+    r = optimal_staging(9e3, isp=[300.0, 450.0], structural_ratio=[0.10, 0.15], payload_mass=5000.0)
+    return {"total_mass": r.total_mass, "n1": r.mass_ratios[0]}
+
+
+@exercise(
+    "E13.6.2",
+    section="13.6",
+    title="Does the firing order of the stages matter?",
+    question=(
+        "Repeat E13.6.1 with the stages swapped: the 450 s stage (structural ratio 0.15) "
+        "fires first. Find (a) the total mass of the new optimum and (b) the step mass of "
+        "its first stage. Compare with E13.6.1."
+    ),
+    parts=(
+        Part("total_mass", "total mass", "kg", rel_tol=0.005),
+        Part("step_mass_1", "step mass of stage 1", "kg", rel_tol=0.005),
+    ),
+)
+def _e13_6_2():
+    r = optimal_staging(9e3, isp=[450.0, 300.0], structural_ratio=[0.15, 0.10], payload_mass=5000.0)
+    return {"total_mass": r.total_mass, "step_mass_1": r.step_masses[0]}
+
+
+@exercise(
+    "E13.6.3",
+    section="13.6",
+    title="Extrema of x y^2 on the unit circle, and the multiplier",
+    question=(
+        "Find the largest and smallest values of f = x y^2 on the circle x^2 + y^2 = 1 and "
+        "the Lagrange multiplier eta at the maximum, writing h = f + eta g with "
+        "g = x^2 + y^2 - 1 (Eq. 13.65)."
+    ),
+    parts=(
+        Part("f_max", "largest value of f", rel_tol=0.005),
+        Part("f_min", "smallest value of f", rel_tol=0.005),
+        Part("eta", "Lagrange multiplier at the maximum", rel_tol=0.005),
+    ),
+)
+def _e13_6_3():
+    found = extrema_on_circle(lambda x, y: x * y**2)
+    top = max(found, key=lambda e: e.value)
+    return {"f_max": top.value, "f_min": min(e.value for e in found),
+            "eta": top.multiplier}
+
+
+# ---------------------------------------------------------------------------------------------
+# Beyond the chapter: the page "To orbit" (book/to_orbit.ipynb), section "orbit"
+# ---------------------------------------------------------------------------------------------
+
+# The capstone's own choices, which the chapter does not make: each stage's thrust over the
+# weight it ignites with, and one diameter for the whole vehicle.
+CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
+CAPSTONE_DIAMETER = 3.0  # m
+
+
+@exercise(
+    "EO.1",
+    section="orbit",
+    title="What the first sizing of the three-stage launcher really costs",
+    question=(
+        "Size the stages of Example 13.7 (Isp 400, 350 and 300 s; structural ratios 0.10, "
+        "0.15 and 0.20; 5000 kg payload) for the budget of Problem 13.2: circular speed at "
+        "300 km, less the ground's eastward speed at 28.5 deg, plus 2 km/s of losses. Give "
+        "each stage a thrust of 1.4, 1.0 and 0.8 times the weight it ignites with, make "
+        "the whole vehicle 3 m across, launch it due east from 28.5 deg with the pitchover "
+        "of Example 13.3 at 130 m, and aim the pitchover angle so that the last burnout "
+        "is horizontal. What drag plus gravity loss does the flight pay, and by how much "
+        "does its inertial burnout speed beat (or miss) the circular speed there?"
+    ),
+    parts=(
+        Part("losses", "drag plus gravity loss", "m/s", rel_tol=0.02),
+        Part("speed_margin", "inertial burnout speed minus circular speed", "m/s",
+             rel_tol=0.0, abs_tol=10.0),
+    ),
+)
+def _eo_1():
+    e, p = EXAMPLE_13_7, PROBLEM_13_2
+    first = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
+                           payload_mass=e.payload_mass,
+                           thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
+                           diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
+                           assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
+                           max_iterations=1).final.ascent
+    return {"losses": first.drag_loss + first.gravity_loss,
+            "speed_margin": first.orbit_speed_margin}
+
+
+@exercise(
+    "EO.2",
+    section="orbit",
+    title="Example 13.3's rocket aimed at the horizon",
+    question=(
+        "Fly the vehicle of Example 13.3 as the text states it (68,000 kg, 933.913 kN, "
+        "Isp 390 s, mass ratio 7, 5 m, C_D 0.5, pitchover at 130 m) over the non-rotating "
+        "earth, with the pitchover angle that makes the burnout horizontal. What is that "
+        "angle, and how far short of the circular speed at the burnout altitude is it?"
+    ),
+    parts=(
+        Part("gamma0", "pitchover angle gamma_0", "deg", rel_tol=0.0, abs_tol=0.001),
+        Part("shortfall", "circular speed minus burnout speed", "m/s", rel_tol=0.01),
+    ),
+)
+def _eo_2():
+    v = EXAMPLE_13_3
+    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
+                  isp=v.isp, thrust=v.thrust)
+    gamma0 = pitchover_angle_for_ascent([stage], 0.0, diameter=v.diameter)
+    r = simulate_ascent([stage], 0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
+    return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}

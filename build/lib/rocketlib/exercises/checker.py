@@ -1,0 +1,219 @@
+"""The self-check: grade an answer against rocketlib's own solution, never showing it.
+
+A verdict says "Correct (within 1 %).", "Close, but not within 1 %: ..." (within
+twice the tolerance) or "Not yet: ...". A wrong answer gets a hint when it is
+the right number in another unit (km/s for m/s, tonnes for kg, minutes for
+seconds, radians for degrees, ...), with the wrong sign, or a specific impulse
+given as the exhaust velocity c = Isp g0 (or the reverse).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from types import MappingProxyType
+
+from rocketlib._validation import require_real
+from rocketlib.constants import G0
+from rocketlib.exercises.model import UNITS, CheckResult, PartCheck
+from rocketlib.exercises.registry import EXERCISES, solution
+
+__all__ = ["check"]
+
+# How a hint names a unit whose symbol alone may not be recognised.
+_UNIT_WORDS = MappingProxyType(
+    {"t": "tonnes (t)", "min": "minutes (min)", "rad": "radians (rad)", "rad/s": "rad/s"}
+)
+
+_ISP_AS_C = ("Not yet: this looks like the effective exhaust velocity c = Isp g0 (in m/s); "
+             "the specific impulse is c / g0, in s.")
+_C_AS_ISP = ("Not yet: this looks like the specific impulse Isp (in s); the effective exhaust "
+             "velocity is c = Isp g0, in m/s.")
+
+
+def _unit_size(unit):
+    if not isinstance(unit, str) or unit not in UNITS:
+        raise ValueError(
+            f"unit must be one of {', '.join(map(repr, UNITS))} (or None for the exercise's own "
+            f"unit), got {unit!r}"
+        )
+    return UNITS[unit]
+
+
+def _close(value, expected, part, factor=1.0):
+    tolerance = part.abs_tol if part.abs_tol else part.rel_tol * abs(expected)
+    return abs(value - expected) <= factor * tolerance
+
+
+def _swapped_isp_hint(part, expected, value_si_other):
+    """The Isp <-> c hint when ``value_si_other`` (SI, in the other quantity) fits."""
+    if part.kind == "specific impulse" and _close(value_si_other / G0, expected, part):
+        return PartCheck(part.name, False, _ISP_AS_C)
+    if part.kind == "exhaust velocity" and _close(value_si_other * G0, expected, part):
+        return PartCheck(part.name, False, _C_AS_ISP)
+    return None
+
+
+def _judge(part, expected, value, unit):
+    """The verdict on one part; ``value`` as given, in ``unit`` (None: the part's unit)."""
+    if unit is not None:
+        dimension, size = _unit_size(unit)
+        if not part.unit:
+            return PartCheck(part.name, False, f"Not yet: this is a pure number; {unit} is a "
+                             f"unit of {dimension}. Give it without a unit.")
+        if dimension != UNITS[part.unit][0]:
+            hint = _swapped_isp_hint(part, expected, value * size)
+            if hint is not None:
+                return hint
+            return PartCheck(
+                part.name, False,
+                f"Not yet: this asks for a {UNITS[part.unit][0]} (in {part.unit}); {unit} is a "
+                f"unit of {dimension}.",
+            )
+        value_si = value * size
+    else:
+        value_si = value
+
+    if part.integer:
+        if value_si == expected:
+            return PartCheck(part.name, True, "Correct.")
+        note = "" if float(value_si).is_integer() else " (a whole number is expected)"
+        return PartCheck(part.name, False, f"Not yet{note}.")
+
+    if _close(value_si, expected, part):
+        return PartCheck(part.name, True, f"Correct ({part.tolerance_text}).")
+
+    # Hints: a clean unit factor, Isp for c (or c for Isp), or the sign.
+    if part.unit:
+        dimension = UNITS[part.unit][0]
+        for other, (d, size) in UNITS.items():
+            if d != dimension or other == (unit or part.unit):
+                continue
+            if _close(value * size, expected, part):
+                words = _UNIT_WORDS.get(other, other)
+                if unit is None:
+                    text = (f"looks like {words}; this exercise expects {part.unit} "
+                            f"(convert, or pass unit=\"{other}\").")
+                else:
+                    text = f"this looks like a value in {words}, but you passed unit=\"{unit}\"."
+                return PartCheck(part.name, False, "Not yet: " + text)
+        if unit is None:
+            hint = _swapped_isp_hint(part, expected, value_si)
+            if hint is not None:
+                return hint
+    if expected and _close(-value_si, expected, part):
+        return PartCheck(part.name, False, "Not yet: check the sign.")
+    if _close(value_si, expected, part, factor=2.0):
+        return PartCheck(
+            part.name, False,
+            f"Close, but not {part.tolerance_text}: carry more digits through the calculation.",
+        )
+    in_unit = (
+        f" (answers are in {part.unit} unless you pass unit=...)"
+        if part.unit and unit is None
+        else ""
+    )
+    return PartCheck(part.name, False,
+                     f"Not yet: not {part.tolerance_text} of our answer{in_unit}.")
+
+
+def _pair(name, item):
+    """``(value, unit)`` from a number or a (number, unit) pair."""
+    if isinstance(item, tuple):
+        if len(item) != 2:
+            raise ValueError(f"{name} must be a number or a (number, unit) pair, got {item!r}")
+        value, item_unit = item
+        if item_unit is not None:
+            _unit_size(item_unit)
+    else:
+        value, item_unit = item, None
+    return require_real(name, value), item_unit
+
+
+def check(exercise_id, answer, unit=None):
+    """Check an answer to an exercise without revealing the expected value.
+
+    Parameters
+    ----------
+    exercise_id : str
+        An id of :data:`~rocketlib.exercises.EXERCISES`, e.g. ``"P13.2"`` or ``"E13.5.1"``.
+    answer : float, (float, str) or dict
+        For a one-part exercise, the number (a Python or numpy number) or a
+        ``(number, unit)`` pair. For any exercise, a dict from part names
+        (``EXERCISES[exercise_id].part_names``) to numbers or to ``(number, unit)``
+        pairs; parts left out are reported as not checked yet.
+    unit : str, optional
+        The unit of a number given alone, one of :data:`~rocketlib.exercises.UNITS`;
+        default: the part's own SI unit (see ``EXERCISES[exercise_id].parts``).
+        Not allowed with a dict or a pair (they carry their own units).
+
+    Returns
+    -------
+    CheckResult
+        ``.correct`` (every part answered and right), ``.complete``,
+        ``.unanswered`` and a message per part answered: "Correct (within 1 %).",
+        "Close, but not within 1 %: ..." (within twice the tolerance) or
+        "Not yet: ...", with a hint when the number looks like the right answer
+        in another unit, with the wrong sign, or as c = Isp g0 for Isp.
+
+    Raises
+    ------
+    ValueError
+        For an unknown exercise id, part name or unit, a number for a
+        multi-part exercise, or an answer that is not a finite number.
+
+    Examples
+    --------
+    >>> print(check("E13.2.2", (7.76, "km/s")))
+    E13.2.2: Correct (within 0.5 %).
+    >>> result = check("E13.3.2", {"isp": 339.8})
+    >>> result.correct, result.complete, result.unanswered
+    (False, False, ('burn_time',))
+    """
+    if not isinstance(exercise_id, str) or exercise_id not in EXERCISES:
+        raise ValueError(
+            f"exercise_id must be one of {', '.join(EXERCISES)}, got {exercise_id!r}"
+        )
+    exercise = EXERCISES[exercise_id]
+    if isinstance(answer, Mapping):
+        if unit is not None:
+            raise ValueError(
+                f"unit must be None when answer is a dict (got {unit!r}); give a part its own "
+                f"unit as a (number, unit) pair, e.g. {{'{exercise.parts[0].name}': (1.0, 'km')}}"
+            )
+        if not answer:
+            raise ValueError(
+                f"answer must give at least one part of {exercise_id} "
+                f"({', '.join(exercise.part_names)}), got an empty dict"
+            )
+        given = {}
+        for name, item in answer.items():
+            if name not in exercise.part_names:
+                raise ValueError(
+                    f"answer has an unknown part {name!r}; the parts of {exercise_id} are "
+                    f"{', '.join(exercise.part_names)}"
+                )
+            given[name] = _pair(f"answer[{name!r}]", item)
+    else:
+        if len(exercise.parts) > 1:
+            raise ValueError(
+                f"{exercise_id} has several parts ({', '.join(exercise.part_names)}): pass the "
+                f"answer as a dict, e.g. {{'{exercise.parts[0].name}': ...}}"
+            )
+        if isinstance(answer, tuple):
+            if unit is not None:
+                raise ValueError(f"unit must be None when answer is a (number, unit) pair, "
+                                 f"got {unit!r}")
+            given = {exercise.parts[0].name: _pair("answer", answer)}
+        else:
+            if unit is not None:
+                _unit_size(unit)
+            given = {exercise.parts[0].name: (require_real("answer", answer), unit)}
+
+    expected = solution(exercise_id)
+    verdicts = tuple(
+        _judge(part, expected[part.name], *given[part.name])
+        for part in exercise.parts
+        if part.name in given
+    )
+    unchecked = tuple(name for name in exercise.part_names if name not in given)
+    return CheckResult(exercise_id, verdicts, unchecked)
