@@ -1,8 +1,9 @@
 """Helpers that only the book's notebooks use: gluing numbers, printed-against-ours tables.
 
 The physics modules never import this module; it sits on top of them, like the
-figures and widgets. Gluing needs myst-nb (installed with the book's
-dependencies), which is imported only when a glue helper is called.
+figures and widgets. Gluing uses myst-nb (installed with the book's
+dependencies), imported only when a glue helper is called; where it is absent
+(plain Jupyter, JupyterLite) the helpers check their input and glue nothing.
 
 Examples
 --------
@@ -66,7 +67,8 @@ def glue_numbers(**values):
 
     ``glue_numbers(v_bo_kms=r.burnout_speed / 1e3, h_bo_km=r.burnout_altitude / 1e3)``
     does what ``glue("v_bo_kms", rounded(...), display=False)`` did once per name;
-    the text then shows them with ``{glue:text}`\\`v_bo_kms:.3f\\```.
+    the page's text then shows each with a ``glue:text`` role and a format, e.g.
+    ``v_bo_kms:.3f``.
 
     Parameters
     ----------
@@ -76,7 +78,8 @@ def glue_numbers(**values):
     Returns
     -------
     dict
-        The names and the rounded values glued, in the order given.
+        The names and the rounded values glued (or, without myst-nb, that would
+        have been), in the order given.
 
     Raises
     ------
@@ -87,11 +90,20 @@ def glue_numbers(**values):
     if not values:
         raise ValueError("glue_numbers needs at least one name=value, got none")
     glued = {name: rounded(_real(name, value)) for name, value in values.items()}
-    from myst_nb import glue
-
-    for name, value in glued.items():
-        glue(name, value, display=False)
+    glue = _glue()
+    if glue is not None:
+        for name, value in glued.items():
+            glue(name, value, display=False)
     return glued
+
+
+def _glue():
+    """myst-nb's glue, or None outside the book's build (plain Jupyter, JupyterLite)."""
+    try:
+        from myst_nb import glue
+    except ImportError:
+        return None
+    return glue
 
 
 def printed_vs_ours(rows):
@@ -140,9 +152,11 @@ def printed_vs_ours(rows):
 def glue_exercises(section):
     """Glue the title, question and self-check text of a section's exercises for its page.
 
-    For the book's exercise pages (needs myst-nb): the names are ``"<id>-title"``,
+    For the book's exercise pages: the names are ``"<id>-title"``,
     ``"<id>-question"`` and ``"<id>-parts"``, so the page shows exactly the text
-    that :func:`rocketlib.exercises.check` grades against.
+    that :func:`rocketlib.exercises.check` grades against. Outside the book's build
+    (plain Jupyter, JupyterLite, where myst-nb is absent) nothing is glued: the
+    reader notebooks already carry the text.
 
     Parameters
     ----------
@@ -154,15 +168,17 @@ def glue_exercises(section):
     tuple of str
         The ids glued, in registry order.
     """
-    from IPython.display import Markdown
-    from myst_nb import glue
-
     from rocketlib.exercises import EXERCISES
 
     ids = tuple(ex.id for ex in EXERCISES.values() if ex.section == section)
     if not ids:
         sections = sorted({ex.section for ex in EXERCISES.values()})
         raise ValueError(f"section must be one of {sections}, got {section!r}")
+    glue = _glue()
+    if glue is None:
+        return ids
+    from IPython.display import Markdown
+
     for exercise_id in ids:
         ex = EXERCISES[exercise_id]
         for kind, text in (("title", ex.title), ("question", ex.question),
