@@ -897,12 +897,11 @@ def _validated_coasts(coast_times, count):
             f"coast_times must have {count} entries (one between each pair of consecutive "
             f"stages), got {len(coast_times)}: {coast_times!r}"
         )
-    return tuple(require_real(f"coast_times[{i}]", t) if t >= 0 else
-                 _negative_coast(i, t) for i, t in enumerate(coast_times))
-
-
-def _negative_coast(i, t):
-    raise ValueError(f"coast_times[{i}] must be >= 0, got {t}")
+    coasts = tuple(require_real(f"coast_times[{i}]", t) for i, t in enumerate(coast_times))
+    for i, t in enumerate(coasts):
+        if t < 0:
+            raise ValueError(f"coast_times[{i}] must be >= 0, got {t}")
+    return coasts
 
 
 def simulate_ascent(stages, payload_mass, *, diameter, drag_coefficient=0.5,
