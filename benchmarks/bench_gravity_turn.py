@@ -84,7 +84,7 @@ def ascent_ms():
     times = []
     for _ in range(REPEATS):
         start = time.perf_counter()
-        simulate_ascent([stage], 0.0, diameter=v.diameter)
+        simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter)
         times.append(time.perf_counter() - start)
     return 1e3 * statistics.median(times)
 

@@ -904,7 +904,7 @@ def _validated_coasts(coast_times, count):
     return coasts
 
 
-def simulate_ascent(stages, payload_mass, *, diameter, drag_coefficient=0.5,
+def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
                     pitchover_altitude=130.0, pitchover_angle_deg=89.85, coast_times=None,
                     launch_latitude_deg=None):
     """Fly a tandem-staged vehicle along a gravity turn, stage after stage, to last burnout.
@@ -971,7 +971,7 @@ def simulate_ascent(stages, payload_mass, *, diameter, drag_coefficient=0.5,
     >>> from rocketlib import Stage
     >>> stages = [Stage(propellant_mass=2e5, empty_mass=2e4, isp=300.0, thrust=4.4e6),
     ...           Stage(propellant_mass=4e4, empty_mass=4e3, isp=350.0, thrust=6e5)]
-    >>> r = simulate_ascent(stages, 5e3, diameter=4.0)
+    >>> r = simulate_ascent(stages, payload_mass=5e3, diameter=4.0)
     >>> len(r.stages), r.burnout_time > r.separation_times[0]
     (2, True)
     """
@@ -1070,7 +1070,7 @@ def simulate_ascent(stages, payload_mass, *, diameter, drag_coefficient=0.5,
     )
 
 
-def pitchover_angle_for_ascent(stages, payload_mass, *, burnout_gamma_deg=0.0, **flight):
+def pitchover_angle_for_ascent(stages, *, payload_mass, burnout_gamma_deg=0.0, **flight):
     """The pitchover angle gamma_0 that gives a wanted flight-path angle at the last burnout.
 
     The sibling of :func:`pitchover_angle_for` for :func:`simulate_ascent`. With a launch
@@ -1105,8 +1105,8 @@ def pitchover_angle_for_ascent(stages, payload_mass, *, burnout_gamma_deg=0.0, *
     >>> from rocketlib import Stage
     >>> stages = [Stage(propellant_mass=2e5, empty_mass=2e4, isp=300.0, thrust=4.4e6),
     ...           Stage(propellant_mass=4e4, empty_mass=4e3, isp=350.0, thrust=6e5)]
-    >>> g0 = pitchover_angle_for_ascent(stages, 5e3, diameter=4.0)
-    >>> r = simulate_ascent(stages, 5e3, diameter=4.0, pitchover_angle_deg=g0)
+    >>> g0 = pitchover_angle_for_ascent(stages, payload_mass=5e3, diameter=4.0)
+    >>> r = simulate_ascent(stages, payload_mass=5e3, diameter=4.0, pitchover_angle_deg=g0)
     >>> abs(r.burnout_gamma_deg) < 1e-9
     True
     """
@@ -1118,7 +1118,8 @@ def pitchover_angle_for_ascent(stages, payload_mass, *, burnout_gamma_deg=0.0, *
     def miss(gamma0_deg):
         """Burnout angle minus target; None where the flight ends on the ground or stalls."""
         try:
-            r = simulate_ascent(stages, payload_mass, pitchover_angle_deg=gamma0_deg, **flight)
+            r = simulate_ascent(stages, payload_mass=payload_mass,
+                                pitchover_angle_deg=gamma0_deg, **flight)
         except InfeasibleDesignError:
             return None
         return None if r.impacted else r.burnout_inertial_gamma_deg - target
@@ -1314,8 +1315,9 @@ def size_for_orbit(isp, *, structural_ratio, payload_mass, thrust_to_weight, dia
             for mp, me, i_sp, t, m0 in zip(design.propellant_masses, design.empty_masses, isp,
                                            tw, design.initial_masses, strict=True)
         )
-        gamma0 = pitchover_angle_for_ascent(stages, payload_mass, **flight)
-        ascent = simulate_ascent(stages, payload_mass, pitchover_angle_deg=gamma0, **flight)
+        gamma0 = pitchover_angle_for_ascent(stages, payload_mass=payload_mass, **flight)
+        ascent = simulate_ascent(stages, payload_mass=payload_mass,
+                                 pitchover_angle_deg=gamma0, **flight)
         losses = ascent.drag_loss + ascent.gravity_loss - ascent.rotation_gain
         steps.append(OrbitSizingStep(required_delta_v=required, design=design, stages=stages,
                                      pitchover_angle_deg=gamma0, ascent=ascent,

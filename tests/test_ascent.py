@@ -156,7 +156,7 @@ def _as_tuples(stages):
 def test_two_stage_ascent_matches_the_independent_cartesian_reference(latitude):
     # Every stage's burnout state and losses against Newton's law integrated in an inertial
     # Cartesian frame with the air turning with the earth (tests/ascent_reference.py).
-    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=latitude)
+    r = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT, launch_latitude_deg=latitude)
     ref = reference_ascent(_as_tuples(TWO_STAGES), _M_PL, **FLIGHT, launch_latitude_deg=latitude)
     assert len(r.stages) == len(ref) == 2
     for ours, theirs in zip(r.stages, ref, strict=True):
@@ -172,7 +172,7 @@ def test_one_stage_without_rotation_is_simulate_gravity_turn():
     v = EXAMPLE_13_3
     stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
                   isp=v.isp, thrust=v.thrust)
-    r = simulate_ascent([stage], 0.0, diameter=v.diameter)
+    r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter)
     g = simulate_gravity_turn(v.m0, thrust=v.thrust, isp=v.isp, mass_ratio=v.mass_ratio,
                               diameter=v.diameter)
     for key in (*KEYS, "max_q", "max_q_time", "max_q_altitude", "pitchover_time"):
@@ -186,7 +186,7 @@ def test_one_stage_without_rotation_is_simulate_gravity_turn():
 def test_delta_v_budget_closes(latitude):
     # sum c ln n = v_inertial + drag loss + gravity loss - rotation gain, Eqs. (13.26), (13.80)
     # extended by the rotating-frame term; and the ideal speed gain is the field-free one.
-    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=latitude)
+    r = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT, launch_latitude_deg=latitude)
     closed = r.burnout_inertial_speed + r.drag_loss + r.gravity_loss - r.rotation_gain
     assert r.ideal_delta_v == pytest.approx(closed, rel=1e-9)
     assert r.ideal_delta_v == pytest.approx(
@@ -197,8 +197,9 @@ def test_delta_v_budget_closes(latitude):
 
 def test_targeted_ascent_burns_out_horizontal_and_is_compared_with_circular_speed():
     lat = PROBLEM_13_2.latitude_deg
-    gamma0 = pitchover_angle_for_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=lat)
-    r = simulate_ascent(TWO_STAGES, _M_PL, **FLIGHT, launch_latitude_deg=lat,
+    gamma0 = pitchover_angle_for_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT,
+                                        launch_latitude_deg=lat)
+    r = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT, launch_latitude_deg=lat,
                         pitchover_angle_deg=gamma0)
     ref = reference_ascent(_as_tuples(TWO_STAGES), _M_PL, **FLIGHT, launch_latitude_deg=lat,
                            pitchover_angle_deg=gamma0)[-1]
@@ -222,8 +223,8 @@ def test_example_13_3_alone_cannot_reach_orbit():
     v = EXAMPLE_13_3
     stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
                   isp=v.isp, thrust=v.thrust)
-    gamma0 = pitchover_angle_for_ascent([stage], 0.0, diameter=v.diameter)
-    r = simulate_ascent([stage], 0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
+    gamma0 = pitchover_angle_for_ascent([stage], payload_mass=0.0, diameter=v.diameter)
+    r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
     assert r.burnout_gamma_deg == pytest.approx(0.0, abs=1e-7)
     assert r.burnout_altitude < 800e3
     ideal = v.isp * G0 * math.log(v.mass_ratio)
@@ -255,7 +256,7 @@ def test_simulate_ascent_bad_input(change, message):
     args = {**dict(stages=TWO_STAGES, payload_mass=_M_PL, **FLIGHT), **change}
     stages, payload = args.pop("stages"), args.pop("payload_mass")
     with pytest.raises(ValueError, match=message):
-        simulate_ascent(stages, payload, **args)
+        simulate_ascent(stages, payload_mass=payload, **args)
 
 
 def test_stage_thrust_field():
@@ -269,9 +270,11 @@ def test_stage_thrust_field():
 
 def test_pitchover_angle_for_ascent_bad_input():
     with pytest.raises(ValueError, match="do not pass it"):
-        pitchover_angle_for_ascent(TWO_STAGES, _M_PL, pitchover_angle_deg=89.0, **FLIGHT)
+        pitchover_angle_for_ascent(TWO_STAGES, payload_mass=_M_PL, pitchover_angle_deg=89.0,
+                                   **FLIGHT)
     with pytest.raises(ValueError, match="burnout_gamma_deg must be in"):
-        pitchover_angle_for_ascent(TWO_STAGES, _M_PL, burnout_gamma_deg=90.0, **FLIGHT)
+        pitchover_angle_for_ascent(TWO_STAGES, payload_mass=_M_PL, burnout_gamma_deg=90.0,
+                                   **FLIGHT)
 
 
 def test_size_for_orbit_closes_the_loop_for_example_13_7():
