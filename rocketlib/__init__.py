@@ -61,12 +61,19 @@ from rocketlib.thrust import (
     thrust,
 )
 from rocketlib.trajectory import (
+    AscentResult,
+    AscentStage,
     GravityTurnResult,
+    OrbitSizingResult,
+    OrbitSizingStep,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
     simulate_gravity_turn,
+    size_for_orbit,
 )
 
 # Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
@@ -87,6 +94,8 @@ def __dir__():
 
 
 __all__ = [
+    "AscentResult",
+    "AscentStage",
     "ATM",
     "G0",
     "MU_EARTH",
@@ -99,6 +108,8 @@ __all__ = [
     "GravityTurnResult",
     "InfeasibleDesignError",
     "OptimalStagingResult",
+    "OrbitSizingResult",
+    "OrbitSizingStep",
     "RestrictedStagingResult",
     "RoundTripResult",
     "SoundingRocketResult",
@@ -125,12 +136,15 @@ __all__ = [
     "payload_for_delta_v",
     "payload_ratio",
     "pitchover_angle_for",
+    "pitchover_angle_for_ascent",
     "pressure",
     "propellant_fraction",
     "restricted_staging",
     "rkf45",
     "round_trip_vehicle",
+    "simulate_ascent",
     "simulate_gravity_turn",
+    "size_for_orbit",
     "sounding_rocket",
     "specific_impulse",
     "speed_of_sound",
