@@ -10,7 +10,7 @@ from rocketlib.examples import EXAMPLE_13_5, Printed
 @pytest.fixture
 def glued(monkeypatch):
     """What glue_numbers hands to myst-nb's glue, recorded instead of displayed."""
-    import myst_nb
+    myst_nb = pytest.importorskip("myst_nb")  # the book's build tool (not in Pyodide)
 
     calls = []
     monkeypatch.setattr(myst_nb, "glue", lambda name, value, display: calls.append(

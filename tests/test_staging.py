@@ -11,8 +11,10 @@ import math
 
 import numpy as np
 import pytest
+import scipy
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from packaging.version import Version
 from scipy.optimize import minimize, minimize_scalar
 
 from rocketlib import (
@@ -272,6 +274,16 @@ def test_example_13_7_second_order_check(example_13_7):
     assert r.second_order == pytest.approx(1 - 1 / (c * r.eta), rel=1e-12)
 
 
+# The direct minimisations below are references computed with SLSQP. scipy 1.16 rewrote it;
+# the older one (scipy 1.14, in Pyodide) stops short on some of these designs, so there the
+# reference itself is not trustworthy and these tests do not run.
+needs_new_slsqp = pytest.mark.skipif(
+    Version(scipy.__version__) < Version("1.16"),
+    reason="the SLSQP reference minimiser before scipy 1.16 fails on some of these designs",
+)
+
+
+@needs_new_slsqp
 def test_example_13_7_against_direct_minimisation_over_step_masses(example_13_7):
     # Independent method: minimise m1 + m2 + m3 directly over the step masses, with the
     # burnout speed (Eqs. 13.73-13.74 and 13.80 for three stages) as an equality constraint.
@@ -564,6 +576,7 @@ def _brute_force_total_mass(isp, eps, v, m_pl):
     return mass, best.x
 
 
+@needs_new_slsqp
 def test_optimal_staging_against_brute_force_on_random_designs():
     # 1-5 stages with random Isp and eps at random speeds, a good share of them low enough
     # for some stages to be idle (seeded: the same designs on every run).
