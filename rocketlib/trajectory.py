@@ -842,7 +842,7 @@ class AscentResult:
 
     @property
     def in_orbit(self):
-        """True for a horizontal last burnout (|gamma| < 0.01 deg) at or above circular speed."""
+        """True for a horizontal last burnout (abs(gamma) < 0.01 deg) at or above circular speed."""
         return (not self.impacted and abs(self.burnout_inertial_gamma_deg) < 0.01
                 and self.orbit_speed_margin >= 0)
 
@@ -1263,7 +1263,7 @@ def size_for_orbit(isp, *, structural_ratio, payload_mass, thrust_to_weight, dia
     drag_coefficient, pitchover_altitude, coast_times : optional
         As for :func:`simulate_ascent`.
     tolerance : float, optional
-        Accepted |speed margin| [m/s], > 0 (1 m/s).
+        Accepted absolute speed margin [m/s], > 0 (1 m/s).
     max_iterations : int, optional
         Passes at most (12).
 
