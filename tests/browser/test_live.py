@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pytest
 from selenium import webdriver
+from selenium.common.exceptions import TimeoutException
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
@@ -179,16 +180,32 @@ def test_exercises_notebook_runs_in_jupyterlite(browser, server):
         e for e in d.find_elements(By.CSS_SELECTOR, ".lm-Menu-item")
         if e.text.startswith("Run All Cells")])
     item[0].click()
-    outputs = ".jp-OutputArea-output"
-    WebDriverWait(browser, 240, poll_frequency=0.5).until(
-        lambda d: any(w in e.text for e in d.find_elements(By.CSS_SELECTOR, outputs)
-                      for w in ("Correct", "Error", "Traceback")))
-    text = "\n".join(e.text for e in browser.find_elements(By.CSS_SELECTOR, outputs))
+    # The notebook opens with the book's own outputs (a "Correct" among them), so wait
+    # until this kernel has run every code cell: the last of its n code cells shows [n]
+    # (a fresh kernel counts from 1), those on screen before it [n-k]..[n-1], none [*].
+    notebook = json.loads((HTML / "_lite" / "files" / "exercises_13_3.ipynb").read_text())
+    n = sum(c["cell_type"] == "code" for c in notebook["cells"])
+
+    def prompts(d):
+        return [e.text.strip() for e in d.find_elements(
+            By.CSS_SELECTOR, ".jp-CodeCell .jp-InputArea-prompt")]
+
+    def all_run(d):
+        seen = prompts(d)
+        return bool(seen) and seen == [f"[{i}]:" for i in range(n - len(seen) + 1, n + 1)]
+
+    try:
+        WebDriverWait(browser, 240, poll_frequency=0.5).until(all_run)
+    except TimeoutException:
+        pytest.fail(f"Run All did not finish: prompts {prompts(browser)}")
+    elapsed = time.perf_counter() - started
+    outputs = browser.find_elements(By.CSS_SELECTOR, ".jp-OutputArea-output")
+    text = "\n".join(e.text for e in outputs)
     assert "Correct" in text, text[-2000:]
-    assert "Traceback" not in text and "ModuleNotFoundError" not in text, text[-2000:]
+    assert "Traceback" not in text and "Error:" not in text, text[-2000:]
     urls = _requested_urls(browser)
     assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
     assert all(p.startswith(PREFIX) for p in PrefixHandler.requests)
     timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
-    timings["jupyterlite_run_all_to_verdict_s"] = round(time.perf_counter() - started, 1)
+    timings["jupyterlite_run_all_to_verdict_s"] = round(elapsed, 1)
     TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")

@@ -5,7 +5,14 @@ into ``<outdir>/_lite``. Its contents are the reader notebooks, each with a firs
 that installs rocketlib into the browser's Python from the book's own site; its
 kernel takes Pyodide from the verified runtime in ``_static/live/pyodide/`` and its
 wheels from ``_static/live/wheels/`` (``disablePyPIFallback``: nothing from PyPI).
-Notebooks a reader edits are kept in the browser's own storage for the site.
+Notebooks a reader edits are kept in the browser's own storage for the site
+(JupyterLite's contents in IndexedDB, per origin): nothing is sent anywhere, they
+survive a reload, and clearing the site's data brings the book's versions back.
+
+The kernel (jupyterlite-pyodide-kernel 0.6.1) installs ssl, sqlite3, ipykernel, comm,
+pyodide_kernel, jedi and ipython before it starts; the shipped Pyodide lock must list
+each (``lite_pyodide_packages`` in pins.toml), or the start fails with the error shown
+only in JupyterLite's log console.
 """
 
 from __future__ import annotations
@@ -59,7 +66,12 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
         for path in notebooks:
             nb = nbformat.read(path, as_version=4)
             nb.cells.insert(0, nbformat.from_dict(SETUP_CELL))
-            nbformat.write(nb, contents / path.name)
+            nbformat.validate(nb)
+            # Sources and output texts as single strings, as a Jupyter server sends them:
+            # JupyterLite serves the file as it is, and JupyterLab's front end (its table of
+            # contents, the running-cell marks) breaks on nbformat's on-disk lists of lines.
+            (contents / path.name).write_text(
+                json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
         relative = runtime_dir.relative_to(outdir).as_posix()
         (lite_dir / "jupyter-lite.json").write_text(json.dumps(_config(relative), indent=1))
         command = [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir),
@@ -73,4 +85,25 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
         if done.returncode:
             raise RuntimeError(
                 f"jupyter lite build failed:\n{done.stdout[-1500:]}{done.stderr[-1500:]}")
+    _link_icons(target)
     return target
+
+
+def _link_icons(target: Path) -> None:
+    """Give each app page an explicit icon link.
+
+    JupyterLite's pages set their icon from script only, so the browser first asks for
+    ``/favicon.ico`` at the root of the host, outside the book's sub-path.
+    """
+    for page in [target / "index.html", *target.glob("*/index.html")]:
+        html = page.read_text(encoding="utf-8")
+        if 'rel="icon"' in html or "<head>" not in html:
+            continue
+        icon = page.parent / "favicon.ico"
+        if not icon.exists():
+            icon = target / "static" / "favicons" / "favicon.ico"
+        if icon.exists():
+            href = icon.relative_to(page.parent).as_posix() if icon.is_relative_to(
+                page.parent) else "../" + icon.relative_to(target).as_posix()
+            page.write_text(html.replace(
+                "<head>", f'<head>\n    <link rel="icon" href="{href}" />', 1), encoding="utf-8")
