@@ -85,6 +85,8 @@ def _code(text, i):
 
 
 GLUE = {"v_bo": {"data": {"text/plain": "5102.3456"}},
+        "mf": {"data": {"text/plain": "<IPython.core.display.Math object>",
+                        "text/latex": "$\\displaystyle m_f = \\frac{68{,}000}{7}$"}},
         "question": {"data": {"text/markdown": "How fast **at burnout**?"}}}
 
 
@@ -94,8 +96,10 @@ def test_reader_notebook_has_values_and_plain_markdown():
             " and Eq. {eq}`ex13.1-i`.\n\n$$ n = m_0/m_f $$ (13.24)\n", 0),
         _md(":::{exercise} E1: speed\n:label: e1\n"
             "```{glue:md} question\n:format: myst\n```\n:::", 1),
+        _md("```{glue:math} mf\n:label: ex13.2-b\n```", 2),
     ), GLUE)
-    first, second = (c["source"] for c in nb["cells"])
+    first, second, third = (c["source"] for c in nb["cells"])
+    assert third.strip() == "$$m_f = \\frac{68{,}000}{7}$$"
     assert "5102.3 m/s" in first and "(13.26)" in first and "(i)" in first
     assert "\\tag{13.24}" in first and "(sec-x)=" not in first
     assert second.startswith("> **Exercise E1: speed**")

@@ -6,6 +6,7 @@ fences. Plain Jupyter (JupyterLab, JupyterLite, VS Code) shows that markup raw. 
 module turns an executed notebook into one that a reader can open anywhere:
 
 * ``{glue:text}`name:.1f``` becomes the value, formatted; ``{glue:md}`` its Markdown;
+  a ``{glue:math}`` fence its display math;
 * ``{eq}`13.38``` becomes "(13.38)", and a labelled display equation gets ``\\tag``;
 * ``{numref}``, ``{ref}`` and ``{doc}`` become plain text or links;
 * exercise, solution and admonition fences become quoted boxes with a bold title;
@@ -54,6 +55,14 @@ def _glue_text(glue, body):
         return format(ast.literal_eval(text), spec)
     except (ValueError, SyntaxError, TypeError):
         return text
+
+
+def _display_math(data):
+    """A glued IPython Math object as display math ($$...$$), or None."""
+    latex = data.get("text/latex", "").strip()
+    if not latex:
+        return None
+    return "$$" + latex.strip("$").replace("\\displaystyle", "").strip() + "$$"
 
 
 def _title_and_target(body):
@@ -106,7 +115,7 @@ def _markdown(source, glue, figures, titles):
         if opened and opened["name"].startswith("glue"):
             output = glue.get(opened["arg"].strip())
             data = output["data"] if output else {}
-            text = data.get("text/markdown") or data.get("text/plain", "")
+            text = _display_math(data) or data.get("text/markdown") or data.get("text/plain", "")
             out += [("> " * len(stack)) + t if stack else t for t in text.split("\n")]
             skip_to = opened["fence"]
             continue
