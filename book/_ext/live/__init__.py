@@ -95,10 +95,9 @@ def _launcher(docname):
     return (
         f'<div class="live-notebook" hidden><a data-live-notebook="{name}" '
         f'href="{root}_lite/notebooks/index.html?path={name}">'
-        "Open this page as a notebook that runs in your browser</a> "
-        "(JupyterLite: Python in this browser, nothing to install; Run All, then try the "
-        "exercises' <code>check()</code>). Your edits are kept in this browser's storage for "
-        "this site, not on a server: File → Download saves a copy."
+        "Run this page as a notebook in your browser</a> "
+        '<span class="live-notebook-note">(JupyterLite, nothing to install). Your edits stay '
+        "in this browser's storage for this site; <em>File ▸ Download</em> saves a copy.</span>"
         '<p class="live-status" role="status" aria-live="polite"></p></div>'
     )
 
