@@ -24,7 +24,7 @@ import numpy as np
 
 from rocketlib.tables import table
 
-__all__ = ["glue_exercises", "glue_numbers", "printed_vs_ours", "rounded"]
+__all__ = ["display_math", "glue_exercises", "glue_numbers", "printed_vs_ours", "rounded"]
 
 
 def rounded(value, digits=10):
@@ -95,6 +95,24 @@ def glue_numbers(**values):
         for name, value in glued.items():
             glue(name, value, display=False)
     return glued
+
+
+def display_math(latex):
+    """A displayed equation, for ``{glue:md}``: typeset in the book and in Jupyter alike.
+
+    Parameters
+    ----------
+    latex : str
+        The equation's LaTeX, without dollar signs.
+
+    Returns
+    -------
+    IPython.display.Markdown
+        ``$$ latex $$`` as Markdown.
+    """
+    from IPython.display import Markdown
+
+    return Markdown(f"$$\n{latex}\n$$")
 
 
 def _glue():

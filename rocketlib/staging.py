@@ -525,6 +525,83 @@ def _speed_at(eta, c, eps, in_use):
     return float(np.sum(c[in_use] * np.log(n)))
 
 
+def _lagrange_inputs(eta, isp, structural_ratio):
+    _, eps, c, _ = _stage_inputs(isp, structural_ratio)
+    if isinstance(eta, list | tuple | np.ndarray):
+        etas = as_float_array("eta", eta)
+    else:
+        etas = np.array([require_real("eta", eta)])
+    floor = 1 / float(np.min(c))
+    if not np.all(etas > floor):
+        raise ValueError(f"eta must be > 1/min(c_i) = {floor:.6g} s/m (every c_i eta - 1 > 0), "
+                         f"got {eta}")
+    return etas[:, None], c, eps, np.ndim(eta) == 0
+
+
+def lagrange_speed(eta, *, isp, structural_ratio):
+    """The left side of Eq. (13.86): the burnout speed a Lagrange multiplier gives.
+
+    With every stage's mass ratio set by Eq. (13.87), n_i = (c_i eta - 1) /
+    (c_i eps_i eta), the vehicle reaches sum_i c_i ln n_i. Optimal staging solves
+    ``lagrange_speed(eta) = v_bo`` for eta; this function is what that root search
+    (and a reader's Newton step) evaluates.
+
+    Parameters
+    ----------
+    eta : float or array_like
+        The Lagrange multiplier [s/m], > 1/min(c_i); an array gives one speed each.
+    isp : array_like
+        Specific impulse of each stage, stage 1 first [s].
+    structural_ratio : array_like
+        Structural ratio of each stage, in (0, 1).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        sum_i c_i ln n_i [m/s].
+
+    Examples
+    --------
+    Example 13.7's multiplier, printed as 0.4668 s/km, gives its 10 km/s:
+
+    >>> speed = lagrange_speed(0.4668e-3, isp=[400, 350, 300], structural_ratio=[0.1, 0.15, 0.2])
+    >>> round(speed / 1e3, 2)
+    10.0
+    """
+    etas, c, eps, scalar = _lagrange_inputs(eta, isp, structural_ratio)
+    speeds = np.sum(c * np.log((c * etas - 1) / (c * eps * etas)), axis=1)
+    return float(speeds[0]) if scalar else speeds
+
+
+def lagrange_speed_slope(eta, *, isp, structural_ratio):
+    """d/d(eta) of :func:`lagrange_speed`: sum_i c_i^2 / (c_i eta - 1) - sum_i c_i / eta.
+
+    Parameters
+    ----------
+    eta : float or array_like
+        The Lagrange multiplier [s/m], > 1/min(c_i).
+    isp : array_like
+        Specific impulse of each stage [s].
+    structural_ratio : array_like
+        Structural ratio of each stage, in (0, 1).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The slope [m/s per s/m], > 0: the speed grows with eta.
+
+    Examples
+    --------
+    >>> slope = lagrange_speed_slope(0.4668e-3, isp=[400, 350, 300],
+    ...                              structural_ratio=[0.1, 0.15, 0.2])
+    >>> slope > 0
+    True
+    """
+    etas, c, _, scalar = _lagrange_inputs(eta, isp, structural_ratio)
+    slopes = np.sum(c * c / (c * etas - 1), axis=1) - np.sum(c) / etas[:, 0]
+    return float(slopes[0]) if scalar else slopes
+
+
 @dataclass(frozen=True, eq=False)
 class BurnoutSpeedRange:
     """The burnout speeds that optimal staging of given stages can reach (Section 13.6).

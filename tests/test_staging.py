@@ -24,6 +24,8 @@ from rocketlib import (
     RestrictedStagingResult,
     burnout_speed_range,
     burnout_velocity_limit,
+    lagrange_speed,
+    lagrange_speed_slope,
     mass_ratio,
     optimal_staging,
     restricted_staging,
@@ -730,3 +732,34 @@ def test_step_masses_two_stages_by_hand_and_as_the_optimum():
 def test_step_masses_bad_input(ratios, eps, message):
     with pytest.raises(ValueError, match=message):
         step_masses(ratios, structural_ratio=eps, payload_mass=100)
+
+
+def test_lagrange_speed_at_example_13_7s_multiplier():
+    # Example 13.7: eta = 0.4668 s/km solves Eq. (13.86) for v_bo = 10 km/s. eta is printed to
+    # four figures, so the speed it gives can miss 10 km/s by the slope times half a unit of
+    # its last digit (0.00005 s/km).
+    isp, eps = [400, 350, 300], [0.10, 0.15, 0.20]
+    eta = 0.4668e-3
+    slope = lagrange_speed_slope(eta, isp=isp, structural_ratio=eps)
+    assert lagrange_speed(eta, isp=isp, structural_ratio=eps) == pytest.approx(
+        10e3, abs=slope * 0.5e-7)
+
+
+def test_lagrange_speed_slope_is_the_derivative_and_arrays_work():
+    isp, eps = [400, 350, 300], [0.10, 0.15, 0.20]
+    etas = np.array([0.40e-3, 0.47e-3, 0.60e-3])
+    h = 1e-10
+    numeric = (lagrange_speed(etas + h, isp=isp, structural_ratio=eps)
+               - lagrange_speed(etas - h, isp=isp, structural_ratio=eps)) / (2 * h)
+    assert lagrange_speed_slope(etas, isp=isp, structural_ratio=eps) == pytest.approx(
+        numeric, rel=1e-6)
+    # the same function optimal_staging solves: its multiplier gives its speed back
+    r = optimal_staging(10e3, isp=isp, structural_ratio=eps, payload_mass=5000)
+    assert lagrange_speed(r.eta, isp=isp, structural_ratio=eps) == pytest.approx(10e3, rel=1e-9)
+
+
+def test_lagrange_speed_rejects_a_multiplier_below_every_stages_floor():
+    with pytest.raises(ValueError, match=r"eta must be > 1/min\(c_i\)"):
+        lagrange_speed(1e-4, isp=[400, 350], structural_ratio=[0.1, 0.15])
+    with pytest.raises(ValueError, match="eta"):
+        lagrange_speed("0.5", isp=[400], structural_ratio=[0.1])
