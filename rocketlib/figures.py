@@ -43,7 +43,7 @@ from rocketlib._validation import (
 )
 from rocketlib.atmosphere import pressure
 from rocketlib.constants import G0
-from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
+from rocketlib.examples import EXAMPLE_13_2, EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM, EXAMPLE_13_7
 from rocketlib.staging import (
     burnout_velocity_limit,
     mass_ratio,
@@ -423,7 +423,8 @@ def thrust_derivation_diagram():
 # Section 13.3: thrust of a fixed nozzle against altitude
 # --------------------------------------------------------------------------------------------
 
-def thrust_altitude_figure(mdot=244.1, c_a=4000.0, p_e=73e3, A_e=1.5, max_altitude=80e3):
+def thrust_altitude_figure(mdot=EXAMPLE_13_2.printed["mass flow rate [kg/s]"].value, c_a=4000.0,
+                           p_e=73e3, A_e=1.5, max_altitude=80e3):
     """Thrust of a fixed nozzle against altitude, Eq. (13.16) with the standard atmosphere.
 
     The jet thrust ``mdot c_a`` is the same at every altitude; the pressure
@@ -1175,8 +1176,9 @@ def lagrange_figure():
 # Section 13.6: optimal against restricted staging
 # --------------------------------------------------------------------------------------------
 
-def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10, 0.15, 0.20),
-                              payload_mass=5000.0, burnout_velocity=10e3,
+def staging_comparison_figure(isp=EXAMPLE_13_7.isp, structural_ratio=EXAMPLE_13_7.structural_ratio,
+                              payload_mass=EXAMPLE_13_7.payload_mass,
+                              burnout_velocity=EXAMPLE_13_7.burnout_velocity,
                               velocity_range=(6e3, 14e3)):
     """Liftoff mass against burnout speed: optimal staging and restricted staging.
 
@@ -1187,9 +1189,10 @@ def staging_comparison_figure(isp=(400.0, 350.0, 300.0), structural_ratio=(0.10,
     as many similar stages, each with the mean specific impulse and structural
     ratio of the given ones (:func:`rocketlib.restricted_staging`, Eq. 13.59,
     with m0 = m_PL / pi_PL; 350 s and 0.15 by default, the stages of Examples
-    13.4 and 13.5). Each curve stops where no such vehicle exists: the optimal
-    one where a stage would get no propellant or an unbounded mass. Both are
-    marked at ``burnout_velocity``.
+    13.4 and 13.5). At low speeds the optimum may leave a stage idle (no
+    propellant, n = 1): the solid curve goes on through those speeds, and stops
+    only where no split of the given stages reaches the speed. Both are marked
+    at ``burnout_velocity``.
 
     Parameters
     ----------
