@@ -54,6 +54,8 @@ from rocketlib.thrust import thrust
 from rocketlib.trajectory import simulate_gravity_turn
 
 __all__ = [
+    "ascent_figure",
+    "delta_v_budget_figure",
     "forces_diagram",
     "gravity_turn_figure",
     "lagrange_figure",
@@ -1274,4 +1276,83 @@ def staging_comparison_figure(isp=EXAMPLE_13_7.isp, structural_ratio=EXAMPLE_13_
     ax.legend(fontsize=_SMALL_SIZE, frameon=False, loc="upper left",
               title=f"payload $m_{{PL}}$ = {payload_mass:,.0f} kg", title_fontsize=_SMALL_SIZE,
               alignment="left")
+    return fig
+
+
+def ascent_figure(ascent):
+    """A staged ascent: its path, speed and flight-path angle, every burnout marked.
+
+    Parameters
+    ----------
+    ascent : rocketlib.AscentResult
+        A flight of :func:`rocketlib.simulate_ascent`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        (a) altitude [km] against downrange distance [km] with a dot at each
+        stage's burnout; (b) speed [km/s] and (c) flight-path angle [deg]
+        against time [s], with a dotted line at each burnout.
+    """
+    fig = _figure(5.4)
+    axes = fig.subplot_mosaic([["h", "h"], ["v", "g"]])
+    ax_h, ax_v, ax_g = axes["h"], axes["v"], axes["g"]
+    ax_h.plot(ascent.downrange / 1e3, ascent.altitude / 1e3, color=_BLUE)
+    ax_v.plot(ascent.t, ascent.speed / 1e3, color=_BLUE)
+    ax_g.plot(ascent.t, ascent.gamma_deg, color=_BLUE)
+    for i, stage in enumerate(ascent.stages, start=1):
+        x, h = stage.burnout_downrange / 1e3, stage.burnout_altitude / 1e3
+        ax_h.plot(x, h, "o", color=_RED)
+        last = i == len(ascent.stages)
+        ax_h.annotate(f"stage {i} out", (x, h), textcoords="offset points",
+                      xytext=(-6, 8) if last else (6, -12), ha="right" if last else "left",
+                      fontsize=_SMALL_SIZE)
+        for ax in (ax_v, ax_g):
+            ax.axvline(stage.burnout_time, color=_GREY, lw=0.8, ls=":")
+    ax_h.margins(x=0.12, y=0.15)
+    for ax, xlabel, ylabel, title in (
+        (ax_h, "downrange distance x [km]", "altitude h [km]", "(a) path"),
+        (ax_v, "time t [s]", "speed v [km/s]", "(b) speed"),
+        (ax_g, "time t [s]", "flight-path angle γ [deg]", "(c) flight-path angle"),
+    ):
+        _style(ax, xlabel, ylabel)
+        _panel_title(ax, title)
+    return fig
+
+
+def delta_v_budget_figure(budgets):
+    """Where the ideal speed gain of a launch goes: bars of Δv, one per flight or estimate.
+
+    Each bar is the speed reached in orbit, then the drag loss, then the gravity
+    loss (Eq. 13.26), less the help of the earth's rotation (hatched, drawn
+    back from the end); a black tick marks where the bar ends, the ideal gain
+    sum c ln n the vehicle needs.
+
+    Parameters
+    ----------
+    budgets : sequence of (str, (float, float, float), float)
+        ``(label, (speed in orbit, drag loss, gravity loss), rotation gain)``, speeds [m/s].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Horizontal bars, speed budget Δv [km/s].
+    """
+    fig = _figure(2.9)
+    ax = fig.add_subplot()
+    names = ("speed in orbit", "drag loss", "gravity loss")
+    for row, (_, parts, gain) in enumerate(budgets):
+        left = 0.0
+        for k, width in enumerate(parts):
+            ax.barh(row, width / 1e3, left=left / 1e3, color=COLORS[k],
+                    label=names[k] if row == 0 else None)
+            left += width
+        ax.barh(row, -gain / 1e3, left=left / 1e3, color="none", edgecolor="0.3",
+                hatch="///", label="earth's rotation" if row == 0 else None)
+        ax.plot([(left - gain) / 1e3] * 2, [row - 0.45, row + 0.45], color="black", lw=2)
+    ax.set_yticks(range(len(budgets)), [b[0] for b in budgets], fontsize=_SMALL_SIZE)
+    ax.invert_yaxis()
+    _style(ax, "speed budget Δv [km/s]", "")
+    ax.legend(loc="lower left", ncols=4, fontsize=_SMALL_SIZE, bbox_to_anchor=(0, 1.02),
+              frameon=False)
     return fig
