@@ -25,10 +25,13 @@ from rocketlib.widgets import gravity_turn_explorer, payload_ratio_explorer, sta
 # (explorer, control moved, its values swept across)
 CASES = [
     ("Fig. 13.3 gravity turn", gravity_turn_explorer, "pitchover_angle_deg", (89.75, 89.95)),
+    ("Fig. 13.3 gravity turn", gravity_turn_explorer, "pitchover_tilt_deg", (0.05, 0.25)),
     ("Fig. 13.3 gravity turn", gravity_turn_explorer, "thrust_to_weight", (1.2, 2.0)),
     ("Fig. 13.4 payload ratio", payload_ratio_explorer, "max_payload_ratio", (0.2, 1.5)),
+    ("Fig. 13.4 payload ratio", payload_ratio_explorer, "payload_ratio", (0.0, 1.0)),
     ("Fig. 13.8 stage count", stage_count_explorer, "payload_fraction", (0.02, 0.2)),
     ("Fig. 13.8 stage count", stage_count_explorer, "max_stages", (2, 20)),
+    ("Fig. 13.8 stage count", stage_count_explorer, "stages", (1, 10)),
 ]
 
 
@@ -47,12 +50,11 @@ def time_moves(make, name, span, moves):
         control.value = value
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
-    fixed = dict(explorer.fixed)
-    params = {key: c.value for key, c in explorer.controls.items()}
     for value in values:
-        params[name] = value
+        control.value = value
+        params = explorer.parameters()
         c0 = time.process_time()
-        explorer.plot.update(**params, **fixed)
+        explorer.plot.update(**params)
         update.append(time.process_time() - c0)
     return wall, cpu, update
 

@@ -12,7 +12,8 @@ and its SI unit (km and kN are used for display), colours come from the
 colour-blind-safe ``petroff10`` palette, and the figures are sized for a book's
 text width (7 in) with text of at least 9 pt.
 
-The interactive figures (13.3, 13.4, 13.8) are each drawn by a small class that
+The interactive figures (13.3, 13.4, 13.8) are each drawn by a small public class
+(:class:`GravityTurnPlot`, :class:`PayloadRatioPlot`, :class:`StageCountPlot`) that
 creates the figure once and redraws it in place with ``update(**params)``;
 :mod:`rocketlib.widgets` drives the same classes from sliders. Settings of the
 gravity turn with no solution (a thrust-to-weight ratio of 1 or less, or a
@@ -53,6 +54,9 @@ from rocketlib.thrust import thrust
 from rocketlib.trajectory import simulate_gravity_turn
 
 __all__ = [
+    "GravityTurnPlot",
+    "PayloadRatioPlot",
+    "StageCountPlot",
     "forces_diagram",
     "gravity_turn_figure",
     "lagrange_figure",
@@ -410,11 +414,20 @@ def _upper_limit(values):
     return 1.05 * top if top > 1e-6 else 1.0
 
 
-class _GravityTurnPlot:
+class GravityTurnPlot:
     """Fig. 13.3: (a) altitude against downrange distance, (b) altitude against q.
 
     Both panels share the altitude axis, so the maximum-q point sits at the same
     height in both. Built once; :meth:`update` re-simulates and moves the artists.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure that :meth:`update` redraws.
+    result : GravityTurnResult or None
+        The ascent last drawn; None when the last setting had no ascent.
+    message : matplotlib.text.Text
+        The message shown in the figure; its text is empty when there is none.
     """
 
     def __init__(self):
@@ -445,6 +458,7 @@ class _GravityTurnPlot:
         self.end_note = self.figure.text(0.19, 0.925, "", **note)
         self.max_q_note = self.figure.text(0.59, 0.925, "", **note)
         self.message = _message(self.ax_path)
+        self.result = None
 
     def update(self, *, pitchover_altitude, pitchover_angle_deg, thrust_to_weight, isp,
                mass_ratio, diameter, drag_coefficient, m0):
@@ -463,6 +477,7 @@ class _GravityTurnPlot:
                 text = textwrap.fill(f"No ascent: {error}", width=36)
             self._clear(text)
             return
+        self.result = result
         self._show_ticks(True)
 
         x, h = result.downrange / 1e3, result.altitude / 1e3
@@ -505,11 +520,15 @@ class _GravityTurnPlot:
 
     def _clear(self, text):
         """Show ``text`` instead of an ascent, on empty axes."""
+        self.result = None
         for line in (self.path_line, self.q_line, *self.end_marks, *self.max_q_marks):
             line.set_data([], [])
         self.message.set_text(text)
         self.message.set_y(0.5)
         self._show_ticks(False)
+
+
+_GravityTurnPlot = GravityTurnPlot  # the former private name, until nothing uses it
 
 
 def gravity_turn_figure(pitchover_altitude=130.0, pitchover_angle_deg=89.85, thrust_to_weight=1.4,
@@ -695,8 +714,22 @@ def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
 # Fig. 13.4: burnout speed against payload ratio (interactive)
 # --------------------------------------------------------------------------------------------
 
-class _PayloadRatioPlot:
-    """Fig. 13.4: v_bo / (Isp g0) = ln n against lambda, one curve per structural ratio."""
+class PayloadRatioPlot:
+    """Fig. 13.4: v_bo / (Isp g0) = ln n against lambda, one curve per structural ratio.
+
+    Built once; :meth:`update` moves the curves. With ``payload_ratio`` given it
+    also marks each curve at that payload ratio.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure that :meth:`update` redraws.
+    readings : list of (float, float)
+        (structural ratio, v_bo / (Isp g0)) at the marked payload ratio, one per
+        curve; empty when no point is marked.
+    message : matplotlib.text.Text
+        The message shown in the figure; its text is empty when there is none.
+    """
 
     def __init__(self):
         self.figure = _figure(3.6, margins=(0.62, 0.2, 0.52, 0.15, 0.0))
@@ -708,6 +741,9 @@ class _PayloadRatioPlot:
         self.legend = None
         self.legend_for = None  # the structural ratios the legend was made for
         self.message = _message(self.ax)
+        self.point_marks = self.ax.plot([], [], "o", color=_INK, ms=6, zorder=4,
+                                        markeredgecolor="white", visible=False)[0]
+        self.readings = []
 
     def _line(self, k):
         while len(self.lines) <= k:
@@ -715,26 +751,40 @@ class _PayloadRatioPlot:
             self.lines.append(self.ax.plot([], [], color=color, lw=2.0)[0])
         return self.lines[k]
 
-    def update(self, *, structural_ratios, max_payload_ratio):
-        """Redraw for these structural ratios and payload-ratio range (see payload_ratio_figure)."""
+    def update(self, *, structural_ratios, max_payload_ratio, payload_ratio=None):
+        """Redraw for these structural ratios and payload-ratio range (see payload_ratio_figure).
+
+        ``payload_ratio`` (>= 0), if given, is the lambda at which each curve is
+        marked and read off into :attr:`readings`.
+        """
         max_payload_ratio = require_positive("max_payload_ratio", max_payload_ratio)
+        if payload_ratio is not None and payload_ratio < 0:
+            raise ValueError(f"payload_ratio must be >= 0, got {payload_ratio}")
         if isinstance(structural_ratios, str) or np.ndim(structural_ratios) != 1:
             raise ValueError(f"structural_ratios must be a sequence of numbers, "
                              f"got {structural_ratios!r}")
         eps_values = sorted({require_open_unit(f"structural_ratios[{k}]", eps)
                              for k, eps in enumerate(structural_ratios)})
-        payload_ratio = np.linspace(0.0, max_payload_ratio, 201)
+        payload_ratios = np.linspace(0.0, max_payload_ratio, 201)
         top = 0.0
         for k, eps in enumerate(eps_values):
-            speed = np.log([mass_ratio(lam, eps) for lam in payload_ratio])  # Eq. (13.39)
+            speed = np.log([mass_ratio(lam, eps) for lam in payload_ratios])  # Eq. (13.39)
             line = self._line(k)
-            line.set_data(payload_ratio, speed)
+            line.set_data(payload_ratios, speed)
             line.set_label(rf"$\varepsilon$ = {eps:g}")
             line.set_visible(True)
             top = max(top, speed[0])
         for line in self.lines[len(eps_values):]:
             line.set_data([], [])
             line.set_visible(False)
+        if payload_ratio is None:
+            self.readings = []
+        else:
+            self.readings = [(eps, math.log(mass_ratio(payload_ratio, eps)))
+                             for eps in eps_values]
+        self.point_marks.set_data([payload_ratio] * len(self.readings),
+                                  [speed for _, speed in self.readings])
+        self.point_marks.set_visible(bool(self.readings))
         if self.legend is not None and self.legend_for != eps_values:
             self.legend.remove()
             self.legend = None
@@ -779,12 +829,30 @@ def payload_ratio_figure(structural_ratios=(0.05, 0.1, 0.15, 0.2, 0.3), max_payl
     return plot.figure
 
 
+_PayloadRatioPlot = PayloadRatioPlot  # the former private name, until nothing uses it
+
+
 # --------------------------------------------------------------------------------------------
 # Fig. 13.8: burnout speed against number of stages (interactive)
 # --------------------------------------------------------------------------------------------
 
-class _StageCountPlot:
-    """Fig. 13.8: v_bo of N similar stages, Eq. (13.59), and its limit, Eq. (13.61)."""
+class StageCountPlot:
+    """Fig. 13.8: v_bo of N similar stages, Eq. (13.59), and its limit, Eq. (13.61).
+
+    Built once; :meth:`update` moves the markers. With ``stages`` given it also
+    rings the marker of that number of stages.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure that :meth:`update` redraws.
+    speeds : numpy.ndarray
+        Burnout speed of 1, 2, ... ``max(max_stages, stages)`` stages [m/s].
+    limit : float
+        The burnout speed of infinitely many stages [m/s].
+    stages : int or None
+        The number of stages ringed, as last given to :meth:`update`.
+    """
 
     def __init__(self):
         self.figure = _figure(3.4, margins=(0.62, 0.2, 0.52, 0.15, 0.0))
@@ -804,17 +872,33 @@ class _StageCountPlot:
                          xytext=(-3.0, 0.0), **note)
         self.speed_line, = self.ax.plot([], [], "o", color=_BLUE, ms=7,
                                         markeredgecolor="white")
+        self.point_mark, = self.ax.plot([], [], "o", ms=13, mfc="none", mec=_INK, mew=1.5,
+                                        zorder=4)
+        self.speeds, self.limit, self.stages = np.array([]), math.nan, None
 
-    def update(self, *, isp, payload_fraction, structural_ratio, max_stages):
-        """Redraw for these stage data (see stage_count_figure)."""
+    def update(self, *, isp, payload_fraction, structural_ratio, max_stages, stages=None):
+        """Redraw for these stage data (see stage_count_figure).
+
+        ``stages`` (an int >= 1), if given, is the number of stages whose marker
+        is ringed; :attr:`speeds` then reaches at least that far.
+        """
         max_stages = require_int_at_least("max_stages", max_stages, 1)
-        stages = np.arange(1, max_stages + 1)
-        speed = np.array([
+        if stages is not None:
+            stages = require_int_at_least("stages", stages, 1)
+        self.stages = stages
+        counts = np.arange(1, max(max_stages, stages or 1) + 1)
+        self.speeds = np.array([
             restricted_staging(n, isp, structural_ratio, payload_fraction, 1.0).burnout_velocity
-            for n in stages
-        ]) / 1e3
-        limit = burnout_velocity_limit(isp, structural_ratio, payload_fraction) / 1e3
-        self.speed_line.set_data(stages, speed)
+            for n in counts
+        ])
+        self.limit = burnout_velocity_limit(isp, structural_ratio, payload_fraction)
+        speed, limit = self.speeds[:max_stages] / 1e3, self.limit / 1e3
+        stages_drawn = counts[:max_stages]
+        self.speed_line.set_data(stages_drawn, speed)
+        if stages is not None and stages <= max_stages:
+            self.point_mark.set_data([stages], [speed[stages - 1]])
+        else:
+            self.point_mark.set_data([], [])
         self.limit_line.set_ydata([limit, limit])
         self.limit_text.xy = (0.98, limit)
         self.limit_text.set_text(f"{limit:.3f} km/s, Eq. (13.61)")
@@ -851,6 +935,9 @@ def stage_count_figure(isp=350.0, payload_fraction=0.05, structural_ratio=0.15, 
     plot.update(isp=isp, payload_fraction=payload_fraction, structural_ratio=structural_ratio,
                 max_stages=max_stages)
     return plot.figure
+
+
+_StageCountPlot = StageCountPlot  # the former private name, until nothing uses it
 
 
 # --------------------------------------------------------------------------------------------
