@@ -4,7 +4,7 @@ author: The rocketlib course authors
 copyright: "2026"
 logo: book/_static/logo.svg
 only_build_toc_files: true
-exclude_patterns: [".venv", "_build", "tests", "benchmarks", "rocketlib", ".pytest_cache", ".hypothesis", ".ruff_cache", "*.egg-info", "README.md", "LICENSE*", "**/.ipynb_checkpoints"]
+exclude_patterns: [".venv", ".cache", "_build", "tests", "benchmarks", "rocketlib", ".pytest_cache", ".hypothesis", ".ruff_cache", "*.egg-info", "README.md", "LICENSE*", "**/.ipynb_checkpoints"]
 
 # The build executes the notebooks into _build/.jupyter_cache (re-run only when a notebook's
 # code changes); book/execution_status.md shows each run. nbval checks the committed outputs.
@@ -46,6 +46,10 @@ sphinx:
     suppress_warnings: []
     html_static_path: [book/_static]
     html_css_files: [book.css, [print.css, {media: print}]]
+    # Accessibility and narrow-screen fixes (book/_static/book.js explains them); two of
+    # pydata-sphinx-theme's header buttons are overridden in book/_templates.
+    html_js_files: [[book.js, {defer: defer}]]
+    templates_path: [book/_templates]
     # pydata-sphinx-theme 0.17 puts back a top bar holding a second search button, which
     # sphinx-book-theme leaves out (it has one in the sidebar)
     html_theme_options: {navbar_persistent: []}
