@@ -8,10 +8,15 @@ STUDENT_HTML := _build/student/html
 PORT ?= 8000
 CHROMIUM := /usr/bin/chromium
 CHROMEDRIVER := /usr/bin/chromedriver
+# Browser-test tools from npm, pinned here (installed by the $(NPM_STAMP) rule below).
+NPM_CACHE := .cache/npm
+AXE_CORE_VERSION := 4.11.0
+HTML_MANAGER_VERSION := 1.0.15
+NPM_STAMP := $(NPM_CACHE)/.installed-axe-$(AXE_CORE_VERSION)-html-manager-$(HTML_MANAGER_VERSION)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks
+	serve-student pdf pdf-student test-pdf bench lock clean clean-notebooks
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -66,7 +71,7 @@ check-book: book
 check-student: book book-student
 	$(BIN)/python -m pytest tests/book
 
-browser: book
+browser: book $(NPM_STAMP)
 ifeq ($(wildcard $(CHROMIUM)),)
 	@echo "SKIPPED the browser test: $(CHROMIUM) is not installed (apt-get install chromium chromium-driver)"
 else ifeq ($(wildcard $(CHROMEDRIVER)),)
@@ -75,11 +80,15 @@ else
 	$(BIN)/python -m pytest tests/browser
 endif
 
+# Jupyter refuses to run as root unless told to (containers, CI machines); only then.
 lab: $(STAMP)
-	$(BIN)/jupyter lab book
+	$(BIN)/jupyter lab book $(if $(filter 0,$(shell id -u)),--allow-root)
 
 serve:
 	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(HTML) $(PORT)
+
+serve-student:
+	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(STUDENT_HTML) $(PORT)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gravity_turn.py
@@ -91,3 +100,14 @@ lock: $(STAMP)
 
 clean:
 	rm -rf _build
+
+# Browser-test tools from npm, pinned here, kept in .cache/ (outside _build, so `make clean`
+# keeps them) and loaded by tests/browser from these files, never from a CDN: axe-core (the
+# accessibility rules run on every page) and the ipywidgets HTML manager (draws the
+# explorers' controls offline, to measure them).
+$(NPM_STAMP):
+	@if command -v npm >/dev/null; then \
+		npm install --prefix $(NPM_CACHE) --no-audit --no-fund --ignore-scripts --save-exact \
+			axe-core@$(AXE_CORE_VERSION) @jupyter-widgets/html-manager@$(HTML_MANAGER_VERSION) \
+		&& touch $@; \
+	else echo "npm not found: the browser test skips axe-core and the explorer controls"; fi

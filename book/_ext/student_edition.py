@@ -1,8 +1,16 @@
 """The student edition: the book with every solution removed, not just collapsed.
 
-As a Sphinx extension it completes sphinx-exercise's ``hide_solutions``, which drops each
-``{solution}`` but, for a gated ``{solution-start}`` ... ``{solution-end}`` (a solution with
-code cells), leaves the cells and an end marker the HTML writer fails on.
+As a Sphinx extension it completes sphinx-exercise's ``hide_solutions`` in two ways:
+
+* A gated ``{solution-start}`` ... ``{solution-end}`` (a solution with code cells) is
+  removed with everything between its markers. sphinx-exercise drops only the start
+  directive and leaves the cells and an end marker the HTML writer fails on: upstream
+  issue executablebooks/sphinx-exercise#89 ("Gated directives crash the build when the
+  start directive is suppressed"), open and unfixed in every release up to the 1.2.1
+  pinned here (constraints.txt); drop this part once a release fixes it.
+* The labels of what was removed are forgotten. docutils keeps every target a document
+  ever noted, so Sphinx would still list a figure or equation from inside a removed
+  solution, with its caption, in ``objects.inv`` (e.g. ``fig-ex-e13-4-4-shallow``).
 
 As a script, run from the repository root (``make book-student``), it builds the edition::
 
@@ -10,10 +18,16 @@ As a script, run from the repository root (``make book-student``), it builds the
 
 with the same ``_config.yml`` and ``_toc.yml`` as ``jupyter-book build .`` plus the
 overrides below (the ``jupyter-book`` command line cannot pass Sphinx settings). It reuses
-the main build's execution cache, so no notebook runs twice.
+the main build's execution cache, so no notebook runs twice. Sphinx and myst-nb write their
+working files (doctrees, the executed notebooks with every solution in
+``jupyter_execute/``) beside the HTML, so the build runs in ``_build/.student-work/`` and
+only the finished HTML is copied to OUTPUT_DIR: everything under ``_build/student/`` can be
+published.
 """
 
+import shutil
 import sys
+from pathlib import Path
 
 from docutils import nodes
 from sphinx.transforms import SphinxTransform
@@ -53,19 +67,44 @@ class RemoveHiddenSolutions(SphinxTransform):
                     break
 
 
+def forget_removed_targets(app, doctree):
+    """Drop the labels and equations whose targets are no longer in the document."""
+    if not app.config.hide_solutions:
+        return
+    docname = app.env.docname
+    present = {id_ for node in doctree.findall(nodes.Element) for id_ in node["ids"]}
+    std = app.env.get_domain("std")
+    for table in (std.labels, std.anonlabels):
+        for name, (doc, labelid, *_) in list(table.items()):
+            if doc == docname and labelid and labelid not in present:
+                del table[name]
+    shown = {node["label"] for node in doctree.findall(nodes.math_block) if node.get("label")}
+    equations = app.env.get_domain("math").equations
+    for label, (doc, _) in list(equations.items()):
+        if doc == docname and label not in shown:
+            del equations[label]
+
+
 def setup(app):
     app.setup_extension("sphinx_exercise")
     app.add_directive("solution-start", SolutionStart, override=True)
     app.add_transform(RemoveHiddenSolutions)
+    app.connect("doctree-read", forget_removed_targets)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
+
+
+WORK_DIR = Path("_build/.student-work")  # doctrees, jupyter_execute/: never published
 
 
 def main(outdir="_build/student/html"):
     from jupyter_book.sphinx import build_sphinx
 
+    outdir = Path(outdir)
+    if outdir.resolve().is_relative_to(WORK_DIR.resolve()):
+        raise ValueError(f"outdir must be outside {WORK_DIR}, got {outdir}")
     status = build_sphinx(
         ".",
-        outdir,
+        WORK_DIR / "html",
         noconfig=True,
         path_config="_config.yml",
         confoverrides={
@@ -76,7 +115,15 @@ def main(outdir="_build/student/html"):
         warningiserror=True,
         keep_going=True,
     )
-    return status if isinstance(status, int) else 1
+    status = status if isinstance(status, int) else 1
+    if status == 0:
+        shutil.rmtree(outdir, ignore_errors=True)
+        # .buildinfo: Sphinx's record of the configuration, for its next incremental build
+        shutil.copytree(WORK_DIR / "html", outdir, ignore=shutil.ignore_patterns(".buildinfo"))
+        for stale in ("jupyter_execute", ".doctrees"):  # left there by the former layout
+            shutil.rmtree(outdir.parent / stale, ignore_errors=True)
+        print(f"The student edition is in {outdir}: publish that folder.")
+    return status
 
 
 if __name__ == "__main__":

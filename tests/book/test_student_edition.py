@@ -2,12 +2,15 @@
 
 Run by `make test` after `make book` and `make book-student`. The solutions are counted in
 the sources ({solution} and {solution-start} directives in book/) and in the normal build
-(div.solution); their text, where no other part of the book says the same, must not appear
-anywhere in _build/student/html.
+(div.solution); their text, where no other part of the book says the same, and the labels
+of everything inside them must not appear in any file under _build/student/, the folder
+that is published: not in a page, not in the search index, not in the decompressed
+objects.inv, not in any asset or notebook. That folder holds only what is served.
 """
 
 import json
 import re
+import zlib
 from pathlib import Path
 
 import pytest
@@ -16,9 +19,11 @@ from bs4 import BeautifulSoup
 ROOT = Path(__file__).resolve().parents[2]
 BOOK = ROOT / "book"
 HTML = ROOT / "_build" / "html"
-STUDENT = ROOT / "_build" / "student" / "html"
+PUBLISHED = ROOT / "_build" / "student"  # everything under it may be put on a web server
+STUDENT = PUBLISHED / "html"
+# What may sit in the published folder: the HTML and the student notebooks (issue 8).
+SERVED = {"html", "notebooks"}
 SOLUTION_DIRECTIVE = re.compile(r"^\s*(`{3,}|:{3,})\{solution(-start)?\}", re.MULTILINE)
-TEXT_FILES = ("*.html", "*.js", "*.txt", "*.md", "*.ipynb")  # pages, search index, sources
 MIN_LENGTH = 20  # shorter pieces of text (a number, "Solution") say nothing distinctive
 
 
@@ -59,6 +64,30 @@ def solution_only_text():
     return sorted(piece for piece in in_solutions if piece not in elsewhere)
 
 
+def inventory(path):
+    """The entries of a Sphinx objects.inv, decompressed: one line each, the name first."""
+    header, body = path.read_bytes().split(b"compressed using zlib.\n", 1)
+    assert header.startswith(b"# Sphinx inventory version 2")
+    return [line for line in zlib.decompress(body).decode().splitlines() if line]
+
+
+def labels_in_solutions():
+    """The ids of the solutions of the normal build and of everything inside them."""
+    ids = set()
+    for page in HTML.rglob("*.html"):
+        soup = BeautifulSoup(page.read_text(), "html.parser")
+        for solution in soup.select("div.solution"):
+            ids.update(e["id"] for e in [solution, *solution.find_all(id=True)] if e.get("id"))
+    return ids
+
+
+def published_text(path):
+    """A file's text as a reader could get it (objects.inv decompressed)."""
+    if path.name == "objects.inv":
+        return "\n".join(inventory(path))
+    return path.read_bytes().decode("utf-8", errors="replace")
+
+
 @pytest.fixture(scope="module")
 def sources():
     assert (HTML / "index.html").exists(), "run `make book` first"
@@ -74,17 +103,37 @@ def test_normal_build_shows_every_solution(sources):
         assert len(soup.select("div.solution")) == n, page
 
 
+def test_published_folder_holds_only_what_is_served(sources):
+    assert {p.name for p in PUBLISHED.iterdir()} <= SERVED
+    working = {"jupyter_execute", ".doctrees", ".jupyter_cache", "_sources", ".buildinfo"}
+    assert not [p for p in PUBLISHED.rglob("*") if p.name in working]
+
+
+def test_no_label_from_inside_a_solution_is_published(sources):
+    labels = labels_in_solutions()
+    full = {line.split(" ", 1)[0] for line in inventory(HTML / "objects.inv")}
+    assert labels & full, "the normal build lists no label from inside a solution"
+    student = {line.split(" ", 1)[0] for line in inventory(STUDENT / "objects.inv")}
+    assert not sorted(labels & student)
+
+
 def test_student_edition_has_no_solution(sources):
     pieces = solution_only_text()
     assert pieces, "no solution text to look for"
-    for path in sorted(p for pattern in TEXT_FILES for p in STUDENT.rglob(pattern)):
-        if path.relative_to(STUDENT).parts[0] == "_static":
-            continue  # the theme's, MathJax's and our own assets
-        text = path.read_text(errors="replace")
+    files = sorted(p for p in PUBLISHED.rglob("*") if p.is_file())
+    assert STUDENT / "searchindex.js" in files and STUDENT / "objects.inv" in files
+    labels = sorted(labels_in_solutions())
+    for path in files:
+        text = published_text(path)
         if path.suffix == ".html":
             soup = BeautifulSoup(text, "html.parser")
             assert not soup.select("div.solution"), path
-            text = soup.get_text(" ")
+            text = soup.get_text(" ") + " " + " ".join(
+                e["id"] for e in soup.find_all(id=True))
         text = normalized(text)
         leaked = [piece for piece in pieces if piece in text]
-        assert not leaked, f"{path.relative_to(STUDENT)} shows solution text"
+        assert not leaked, f"{path.relative_to(PUBLISHED)} shows solution text"
+        if path.suffix in (".html", ".js", ".inv", ".ipynb", ".txt"):
+            named = [label for label in labels if re.search(rf"(?<![\w-]){re.escape(label)}"
+                                                            rf"(?![\w-])", text)]
+            assert not named, f"{path.relative_to(PUBLISHED)} names a solution's label"
