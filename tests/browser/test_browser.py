@@ -8,6 +8,14 @@ text; no widget placeholder or widget text repr shows, and each interactive figu
 shows an image; every link into the book resolves, down to its #fragment. Print media hides
 the navigation. Full-page screenshots, light and dark, go to _build/screenshots/.
 
+Accessibility: axe-core (pinned in the Makefile, loaded from .cache/npm, never a CDN) finds
+no serious or critical violation on any page, light or dark. On a phone (390 x 844) no page
+is wider than the screen, a display equation wider than the column scrolls in its own box
+with a visible cue, and figure text stays >= 9 px. Every figure has a text alternative that
+says what it shows (test_figures_have_descriptive_alt). The explorers' controls, drawn by
+the ipywidgets HTML manager from an explorer's state, have slider tracks >= 200 px, labels
+shown whole, and move from the keyboard.
+
 Interactive figures, by convention: the widget cell calls a `*_explorer(...)` function and is
 tagged `remove-output`; the static figure at the default settings is a cell output in the
 same section, shown (not inside a collapsed solution).
@@ -29,11 +37,20 @@ from bs4 import BeautifulSoup
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
+
+from rocketlib.figures import _SMALL_SIZE, DPI
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 SCREENSHOTS = ROOT / "_build" / "screenshots"
+NPM = ROOT / ".cache" / "npm" / "node_modules"
+AXE = NPM / "axe-core" / "axe.min.js"
+HTML_MANAGER = NPM / "@jupyter-widgets" / "html-manager" / "dist"
+PHONE = (390, 844)
+LEGIBLE_PX = 9  # smallest figure text on screen
+SMALLEST_FIGURE_TEXT_PX = _SMALL_SIZE / 72 * DPI  # in a figure's PNG at its own size
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMEDRIVER = Path("/usr/bin/chromedriver")
 WIDTH = 1280
@@ -90,6 +107,47 @@ return {
     .filter((cell) => !showsImage(cell.closest('section') || document))
     .map((cell) => cell.querySelector('.cell_input pre').textContent.trim().slice(0, 80)),
   links: [...document.querySelectorAll('a[href]')].map((a) => a.href),
+};
+"""
+
+RUN_AXE = """
+const done = arguments[arguments.length - 1];
+// label-content-name-mismatch is off by default in axe-core 4 ("experimental"): on here.
+axe.run(document, {resultTypes: ['violations'],
+                   rules: {'label-content-name-mismatch': {enabled: true}}})
+  .then((r) => done(r.violations.map((v) => ({id: v.id, impact: v.impact,
+    nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5), count: v.nodes.length}))),
+        (error) => done([{id: 'axe failed', impact: 'critical', nodes: [String(error)]}]));
+"""
+
+INSPECT_PHONE_LAYOUT = """
+const legiblePx = arguments[0], smallestPx = arguments[1];
+const equations = [...document.querySelectorAll('div.math mjx-container')];
+const wide = equations.filter((c) => c.scrollWidth > c.clientWidth + 1);
+const box = (e) => getComputedStyle(e);
+const figures = [...document.querySelectorAll('.bd-content img')]
+  .filter((img) => img.naturalWidth > 0 && !img.closest('.bd-sidebar-primary'))
+  .filter((img) => img.closest('div.cell_output, figure'));
+return {
+  pageWidth: document.documentElement.scrollWidth,
+  viewport: window.innerWidth,
+  wideEquations: wide.length,
+  equationsWithoutScroll: wide.filter((c) => !['auto', 'scroll'].includes(box(c).overflowX))
+    .map((c) => c.textContent.slice(0, 60)),
+  equationsWithoutCue: wide.filter((c) => !box(c).backgroundImage.includes('gradient'))
+    .map((c) => c.textContent.slice(0, 60)),
+  smallFigureText: figures
+    .map((img) => [img.currentSrc.split('/').pop(),
+                   smallestPx * img.clientWidth / img.naturalWidth])
+    .filter(([, px]) => px < legiblePx),
+  scrollingFiguresWithoutHint: [...document.querySelectorAll('.legible-scroll')]
+    .filter((b) => b.scrollWidth > b.clientWidth + 1)
+    .filter((b) => { const h = b.nextElementSibling;
+                     return !(h && h.classList.contains('scroll-hint') && !h.hidden
+                              && h.checkVisibility()); })
+    .map((b) => b.querySelector('img').currentSrc.split('/').pop()),
+  scrollingFiguresNotFocusable: [...document.querySelectorAll('.legible-scroll')]
+    .filter((b) => b.scrollWidth > b.clientWidth + 1 && b.tabIndex < 0).length,
 };
 """
 
@@ -190,11 +248,19 @@ def network(browser, origin):
     return outside, failed
 
 
-def set_viewport(browser, height):
+def set_viewport(browser, height, width=WIDTH, mobile=False):
     browser.execute_cdp_cmd(
         "Emulation.setDeviceMetricsOverride",
-        {"width": WIDTH, "height": height, "deviceScaleFactor": 1, "mobile": False},
+        {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": mobile},
     )
+
+
+def axe_violations(browser):
+    """Serious and critical axe-core violations on the page as it is now."""
+    if not browser.execute_script("return typeof window.axe !== 'undefined'"):
+        browser.execute_script(AXE.read_text())
+    return [v for v in browser.execute_async_script(RUN_AXE)
+            if v["impact"] in ("serious", "critical")]
 
 
 def open_full_page(browser, url):
@@ -236,6 +302,12 @@ def test_page(page, server, browser, screenshots):
     open_full_page(browser, url)
     save_screenshots(browser, page, screenshots)
     found = browser.execute_script(INSPECT_PAGE)
+    violations = {}
+    if AXE.exists():
+        for theme in ("light", "dark"):
+            browser.execute_script(f"document.documentElement.dataset.theme = '{theme}'")
+            violations[theme] = axe_violations(browser)
+        browser.execute_script("document.documentElement.dataset.theme = 'light'")
     browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": "print"})
     shown_in_print = browser.execute_script(NAVIGATION_SHOWN_IN_PRINT)
     browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": ""})
@@ -254,6 +326,8 @@ def test_page(page, server, browser, screenshots):
     assert found["widgetViews"] == 0, "a widget output with no static figure in its place"
     assert not found["explorersWithoutImage"], "interactive figures with no image in their section"
     assert not shown_in_print, "navigation shown in print"
+    assert not violations.get("light"), "axe-core: serious or critical violations (light)"
+    assert not violations.get("dark"), "axe-core: serious or critical violations (dark)"
 
     own_links = {link for link in found["links"] if link.startswith(server)}
     assert not sorted(link for link in own_links if not resolves(link)), "links that do not resolve"
@@ -276,3 +350,132 @@ def test_search_works_offline(server, browser):
     assert all(fetch(page)[0] == 200 for page in pages)
     outside, failed = network(browser, server)
     assert not outside and not failed
+
+
+def test_axe_core_is_installed():
+    if not AXE.exists():
+        pytest.skip(f"{AXE} missing (npm not installed?): pages were not checked with axe-core")
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_phone_layout(page, server, browser, screenshots):
+    width, height = PHONE
+    set_viewport(browser, height, width=width, mobile=True)
+    try:
+        browser.get(urljoin(server, page))
+        error = browser.execute_async_script(WAIT_UNTIL_RENDERED)
+        assert error is None, error
+        found = browser.execute_script(INSPECT_PHONE_LAYOUT, LEGIBLE_PX, SMALLEST_FIGURE_TEXT_PX)
+        phone = screenshots / "phone"
+        phone.mkdir(exist_ok=True)
+        save_screenshot(browser, phone / f"{page.removesuffix('.html').replace('/', '__')}.png")
+    finally:
+        set_viewport(browser, 1000)
+    assert found["viewport"] == width
+    assert found["pageWidth"] <= width, "the page scrolls sideways"
+    assert not found["equationsWithoutScroll"], "wide equations clipped, not scrollable"
+    assert not found["equationsWithoutCue"], "wide equations with no scroll cue"
+    assert not found["smallFigureText"], f"figure text below {LEGIBLE_PX} px"
+    assert not found["scrollingFiguresWithoutHint"], "figures that scroll with no hint"
+    assert not found["scrollingFiguresNotFocusable"], "scrolling figures out of keyboard reach"
+
+
+PATH_LIKE = re.compile(r"(^|/)[\w.-]+\.(png|jpe?g|gif|svg|webp)$|_images/|^\.\./", re.IGNORECASE)
+
+
+# Expected to fail until the notebooks give every figure an alt text (issue 11; the
+# notebooks are written by others): Sphinx falls back to the image's file path.
+@pytest.mark.parametrize("page", PAGES)
+def test_figures_have_descriptive_alt(page):
+    soup = BeautifulSoup((HTML / page).read_text(), "html.parser")
+    bad = []
+    for img in soup.select("article figure img, article div.cell_output img"):
+        alt = (img.get("alt") or "").strip()
+        if img.get("role") == "presentation" or img.get("aria-hidden") == "true":
+            continue
+        if len(alt) < 10 or PATH_LIKE.search(alt):
+            bad.append(f"{img.get('src')}: alt={alt!r}")
+    assert not bad, "figures without a descriptive alt text"
+
+
+EXPLORERS = ("gravity_turn_explorer", "payload_ratio_explorer", "stage_count_explorer")
+
+INSPECT_CONTROLS = """
+const rows = [...document.querySelectorAll(
+  '.widget-slider, .widget-text, .widget-select-multiple')];
+return rows.map((row) => {
+  const label = row.querySelector('.widget-label');
+  const track = row.querySelector('.slider-container');
+  return {label: label ? label.textContent : null,
+          labelCut: label ? label.scrollWidth > label.clientWidth + 1 : null,
+          track: track ? Math.round(track.getBoundingClientRect().width) : null};
+});
+"""
+
+
+@pytest.fixture(scope="module")
+def explorer_page(tmp_path_factory):
+    """The three explorers drawn offline by the ipywidgets HTML manager, as in Jupyter."""
+    if not HTML_MANAGER.exists():
+        pytest.skip(f"{HTML_MANAGER} missing (npm not installed?)")
+    import shutil
+
+    from ipywidgets.embed import embed_minimal_html
+
+    from rocketlib import widgets
+
+    folder = tmp_path_factory.mktemp("explorers")
+    shutil.copytree(HTML_MANAGER, folder, dirs_exist_ok=True)
+    explorers = [getattr(widgets, name)() for name in EXPLORERS]
+    embed_minimal_html(folder / "explorers.html", views=explorers, title="Explorers",
+                       requirejs=False, embed_url="embed.js")
+    httpd = http.server.ThreadingHTTPServer(
+        ("127.0.0.1", 0), partial(QuietHandler, directory=str(folder)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{httpd.server_port}/explorers.html", explorers
+    httpd.shutdown()
+    httpd.server_close()
+
+
+def test_explorer_controls_fit_and_move_from_the_keyboard(explorer_page, browser):
+    url, explorers = explorer_page
+    set_viewport(browser, 900)
+    browser.get(url)
+    expected = sum(len(e.controls) for e in explorers)
+    WebDriverWait(browser, 20).until(lambda b: len(b.execute_script(INSPECT_CONTROLS)) == expected)
+    rows = browser.execute_script(INSPECT_CONTROLS)
+    names = {c.description for e in explorers for c in e.controls.values()}
+    assert {row["label"] for row in rows} == names
+    assert not [row["label"] for row in rows if row["labelCut"]], "labels cut short"
+    narrow = [row for row in rows if row["track"] is not None and row["track"] < 200]
+    assert not narrow, "slider tracks under 200 px"
+    # Tab reaches a slider; an arrow key moves it.
+    handle = browser.find_element(By.CSS_SELECTOR, ".noUi-handle")
+    browser.execute_script("document.activeElement && document.activeElement.blur()")
+    for _ in range(10):
+        browser.switch_to.active_element.send_keys(Keys.TAB)
+        if browser.switch_to.active_element == handle:
+            break
+    assert browser.switch_to.active_element == handle, "Tab does not reach the first slider"
+    before = handle.get_attribute("aria-valuenow")
+    browser.switch_to.active_element.send_keys(Keys.ARROW_RIGHT)
+    assert handle.get_attribute("aria-valuenow") != before
+
+
+# Upstream, in ipywidgets 8.1 / html-manager 1.0, not in our widgets: the sliders
+# (noUiSlider) give their handles no accessible name, the label beside them is not tied to
+# them; and ipywidgets.Image has no alt (Explorer.alt holds one for a front end that draws
+# the image itself, as the live book's host of issue 8 can).
+UPSTREAM_WIDGET_RULES = {"aria-input-field-name", "image-alt"}
+
+
+def test_explorer_controls_pass_axe_core(explorer_page, browser):
+    if not AXE.exists():
+        pytest.skip(f"{AXE} missing")
+    url, explorers = explorer_page
+    set_viewport(browser, 900)
+    browser.get(url)
+    WebDriverWait(browser, 20).until(
+        lambda b: b.execute_script("return document.querySelectorAll('.widget-slider').length"))
+    violations = [v for v in axe_violations(browser) if v["id"] not in UPSTREAM_WIDGET_RULES]
+    assert not violations
