@@ -90,6 +90,24 @@ serve:
 serve-student:
 	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(STUDENT_HTML) $(PORT)
 
+# Paper: the single-page HTML build printed by headless Chromium (book/_ext/print_pdf.py;
+# Jupyter Book's pdfhtml would download a browser). The instructor's PDF prints every
+# solution open; the student's is built from the student edition, which has none.
+PDF := _build/pdf
+pdf: $(STAMP)
+	$(BIN)/jupyter-book build . --builder singlehtml --warningiserror --keep-going
+	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml $(PDF)/rocket-vehicle-dynamics.pdf \
+		--open-solutions --edition "Instructor's edition, with solutions"
+
+pdf-student: $(STAMP)
+	$(BIN)/python book/_ext/student_edition.py _build/singlehtml-student --builder singlehtml
+	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml-student \
+		$(PDF)/rocket-vehicle-dynamics-student.pdf --edition "Student edition"
+
+# Slower than `make test` (two more builds and two prints): run before a release.
+test-pdf: pdf pdf-student
+	$(BIN)/python -m pytest tests/pdf
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gravity_turn.py
 	$(BIN)/python benchmarks/bench_widgets.py

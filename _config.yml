@@ -40,6 +40,7 @@ sphinx:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
     unique_scripts: book/_ext  # Sphinx 7.4 writes some inline scripts twice: a console error
+    single_page: book/_ext  # `make pdf`: the single-page build renders what the HTML one does
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true

@@ -28,6 +28,8 @@ it from code:
     text, updated on every redraw.
 ``image``
     the ``ipywidgets.Image`` whose ``value`` is the current PNG.
+``alt``
+    a text alternative for that image (ipywidgets' Image has no ``alt``).
 ``figure``
     the one :class:`matplotlib.figure.Figure` that is redrawn.
 
@@ -59,10 +61,10 @@ from rocketlib.figures import (
 
 __all__ = ["Explorer", "gravity_turn_explorer", "payload_ratio_explorer", "stage_count_explorer"]
 
-# A control is one row as wide as the figure: a label column wide enough for the longest
-# description, the slider's track (>= 200 px in a 480 px row), and the slider's readout.
+# A control is one row as wide as the figure (the rows stretch): a label column wide enough
+# for the longest description, then the slider's track (some 400 px) and its readout.
 _STYLE = {"description_width": "210px"}
-_LAYOUT = {"width": "100%", "min_width": "480px", "max_width": "700px"}
+_LAYOUT = {"width": "auto"}
 
 # The range of the logarithmic pitchover slider, in 90 deg - gamma_0 [deg]: from nearly
 # straight up (the number box reaches 90 deg exactly) to a pitchover 80 deg off vertical,
@@ -85,6 +87,9 @@ class Explorer(widgets.VBox):
     readout : callable, optional
         ``readout(plot)`` -> short HTML of the results, called after each
         update; by default the readout stays empty.
+    name : str, optional
+        What the image shows, e.g. "Fig. 13.3": the start of :attr:`alt`, a
+        text alternative for the image.
     linked : dict, optional
         Name -> (to_param, from_param) for controls among ``controls`` that are
         not parameters themselves: moving one sets the parameter named by
@@ -92,7 +97,8 @@ class Explorer(widgets.VBox):
         through ``from_param(controls)`` -> value.
     """
 
-    def __init__(self, plot, controls, fixed=None, readout=None, linked=None):
+    def __init__(self, plot, controls, fixed=None, readout=None, name="The figure",
+                 linked=None):
         self.plot = plot
         self.figure = plot.figure
         self.controls = dict(controls)
@@ -105,6 +111,9 @@ class Explorer(widgets.VBox):
         # Shown at its own size, or scaled down (keeping its shape) in a narrower cell.
         self.image = widgets.Image(format="png", layout=widgets.Layout(
             width=f"{width}px", max_width="100%", height="auto"))
+        # ipywidgets' Image has no alt text (and a tooltip breaks its view in the
+        # html-manager 1.0): a front end that draws the image itself can use this one.
+        self.alt = f"{name}, drawn for the settings above; the text above it gives its values."
         self.readout = widgets.HTML(layout=widgets.Layout(max_width=f"{width}px"))
         rows = widgets.VBox(list(self.controls.values()),
                             layout=widgets.Layout(max_width=f"{width}px"))
@@ -243,7 +252,8 @@ def gravity_turn_explorer():
         lambda controls: 90.0 - controls["pitchover_angle_deg"].value,
     )}
     return Explorer(GravityTurnPlot(), controls, fixed={"m0": d["m0"]},
-                    readout=_gravity_turn_readout, linked=linked)
+                    readout=_gravity_turn_readout, name="Fig. 13.3, the gravity turn",
+                    linked=linked)
 
 
 def _payload_ratio_readout(plot):
@@ -280,7 +290,8 @@ def payload_ratio_explorer():
         "payload_ratio": _slider(widgets.FloatSlider, "read off at payload ratio λ", 0.1,
                                  0.0, 2.0, 0.01, ".2f"),
     }
-    return Explorer(PayloadRatioPlot(), controls, readout=_payload_ratio_readout)
+    return Explorer(PayloadRatioPlot(), controls, readout=_payload_ratio_readout,
+                    name="Fig. 13.4, burnout speed against payload ratio")
 
 
 def _stage_count_readout(plot):
@@ -319,4 +330,5 @@ def stage_count_explorer():
                               d["max_stages"], 1, 20, 1),
         "stages": _slider(widgets.IntSlider, "read off at N stages", 2, 1, 20, 1),
     }
-    return Explorer(StageCountPlot(), controls, readout=_stage_count_readout)
+    return Explorer(StageCountPlot(), controls, readout=_stage_count_readout,
+                    name="Fig. 13.8, burnout speed against number of stages")

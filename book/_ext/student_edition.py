@@ -14,7 +14,8 @@ As a Sphinx extension it completes sphinx-exercise's ``hide_solutions`` in two w
 
 As a script, run from the repository root (``make book-student``), it builds the edition::
 
-    python book/_ext/student_edition.py [OUTPUT_DIR]    # default _build/student/html
+    python book/_ext/student_edition.py [OUTPUT_DIR] [--builder singlehtml]
+                                            # default _build/student/html
 
 with the same ``_config.yml`` and ``_toc.yml`` as ``jupyter-book build .`` plus the
 overrides below (the ``jupyter-book`` command line cannot pass Sphinx settings). It reuses
@@ -96,7 +97,7 @@ def setup(app):
 WORK_DIR = Path("_build/.student-work")  # doctrees, jupyter_execute/: never published
 
 
-def main(outdir="_build/student/html"):
+def main(outdir="_build/student/html", builder="html"):
     from jupyter_book.sphinx import build_sphinx
 
     outdir = Path(outdir)
@@ -104,7 +105,7 @@ def main(outdir="_build/student/html"):
         raise ValueError(f"outdir must be outside {WORK_DIR}, got {outdir}")
     status = build_sphinx(
         ".",
-        WORK_DIR / "html",
+        WORK_DIR / builder,
         noconfig=True,
         path_config="_config.yml",
         confoverrides={
@@ -112,6 +113,7 @@ def main(outdir="_build/student/html"):
             "latex_individualpages": False,
             **STUDENT_EDITION,
         },
+        builder=builder,
         warningiserror=True,
         keep_going=True,
     )
@@ -119,7 +121,7 @@ def main(outdir="_build/student/html"):
     if status == 0:
         shutil.rmtree(outdir, ignore_errors=True)
         # .buildinfo: Sphinx's record of the configuration, for its next incremental build
-        shutil.copytree(WORK_DIR / "html", outdir, ignore=shutil.ignore_patterns(".buildinfo"))
+        shutil.copytree(WORK_DIR / builder, outdir, ignore=shutil.ignore_patterns(".buildinfo"))
         for stale in ("jupyter_execute", ".doctrees"):  # left there by the former layout
             shutil.rmtree(outdir.parent / stale, ignore_errors=True)
         print(f"The student edition is in {outdir}: publish that folder.")
@@ -127,4 +129,11 @@ def main(outdir="_build/student/html"):
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:]))
+    import argparse
+
+    parser = argparse.ArgumentParser(description="Build the student edition.")
+    parser.add_argument("outdir", nargs="?", default="_build/student/html")
+    parser.add_argument("--builder", default="html", choices=["html", "singlehtml"],
+                        help="singlehtml: one page, for `make pdf-student`")
+    args = parser.parse_args()
+    sys.exit(main(args.outdir, args.builder))

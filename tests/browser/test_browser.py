@@ -113,7 +113,10 @@ return {
 RUN_AXE = """
 const done = arguments[arguments.length - 1];
 // label-content-name-mismatch is off by default in axe-core 4 ("experimental"): on here.
-axe.run(document, {resultTypes: ['violations'],
+// No preload: axe would re-fetch every stylesheet, resolving theme.css's @import
+// "../basic.css" against the page instead of the sheet (a 404, a console error); only
+// css-orientation-lock needs those sheets, and no stylesheet of ours locks orientation.
+axe.run(document, {resultTypes: ['violations'], preload: false,
                    rules: {'label-content-name-mismatch': {enabled: true}}})
   .then((r) => done(r.violations.map((v) => ({id: v.id, impact: v.impact,
     nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5), count: v.nodes.length}))),
@@ -304,6 +307,11 @@ def test_page(page, server, browser, screenshots):
     found = browser.execute_script(INSPECT_PAGE)
     violations = {}
     if AXE.exists():
+        # the colours a reader sees, not those half-way through the theme's 0.15 s fades
+        browser.execute_script(
+            "const s = document.createElement('style');"
+            "s.textContent = '*, *::before, *::after { transition: none !important; }';"
+            "document.head.appendChild(s);")
         for theme in ("light", "dark"):
             browser.execute_script(f"document.documentElement.dataset.theme = '{theme}'")
             violations[theme] = axe_violations(browser)
