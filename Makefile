@@ -54,7 +54,7 @@ else
 endif
 
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
+	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
 # (image outputs are not compared: figures are cell outputs, never glued).
