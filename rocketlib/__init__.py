@@ -1,7 +1,16 @@
 """rocketlib: the physics of Chapter 13 (rocket vehicle dynamics) as a small library.
 
-Every public name can be imported from the package itself. Units are SI in and
-out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
+Every public name of the physics can be imported from the package itself. Units are SI
+in and out (kg, m, s, N, m/s); angles are in degrees only where a name ends in ``_deg``.
+A function with three or more physical inputs takes them as keywords after the first,
+e.g. ``delta_v(isp, m0=..., mf=...)``. Numbers may be Python or numpy numbers (0-d arrays
+too), never text; the element-wise functions (``delta_v``, ``propellant_fraction``, the
+thrust functions, ``mass_ratio``) also take arrays.
+
+Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets) and
+``rocketlib.exercises`` (the exercises and ``check``), both loaded on first use after
+``import rocketlib``; ``rocketlib.figures``, ``rocketlib.widgets`` and ``rocketlib.book``
+(the book's helpers), which the physics never imports.
 """
 
 from rocketlib._validation import InfeasibleDesignError
@@ -29,9 +38,11 @@ from rocketlib.performance import (
     staged_sounding_rocket,
 )
 from rocketlib.staging import (
+    BurnoutSpeedRange,
     OptimalStagingResult,
     RestrictedStagingResult,
     Stage,
+    burnout_speed_range,
     burnout_velocity_limit,
     mass_ratio,
     optimal_staging,
@@ -58,6 +69,23 @@ from rocketlib.trajectory import (
     simulate_gravity_turn,
 )
 
+# Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
+# (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).
+_LAZY_SUBMODULES = ("examples", "exercises")
+
+
+def __getattr__(name):
+    if name in _LAZY_SUBMODULES:
+        import importlib
+
+        return importlib.import_module(f"rocketlib.{name}")
+    raise AttributeError(f"module 'rocketlib' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted([*globals(), *_LAZY_SUBMODULES])
+
+
 __all__ = [
     "ATM",
     "G0",
@@ -66,6 +94,7 @@ __all__ = [
     "R_EARTH",
     "RHO0",
     "SCALE_HEIGHT",
+    "BurnoutSpeedRange",
     "ConstrainedExtremum",
     "GravityTurnResult",
     "InfeasibleDesignError",
@@ -77,6 +106,7 @@ __all__ = [
     "Stage",
     "StagedSoundingResult",
     "burn_time",
+    "burnout_speed_range",
     "burnout_velocity_limit",
     "circular_orbit_speed",
     "delta_v",

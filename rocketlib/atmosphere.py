@@ -22,7 +22,7 @@ from __future__ import annotations
 import ambiance
 import numpy as np
 
-from rocketlib._validation import require_positive
+from rocketlib._validation import real_values, require_positive
 from rocketlib.constants import RHO0, SCALE_HEIGHT
 
 ISA_MIN_ALTITUDE = -5004.0
@@ -33,13 +33,12 @@ ISA_MAX_ALTITUDE = 81020.0
 
 
 def _finite_array(name, values):
-    array = np.asarray(values, dtype=float)
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {values}")
-    return array
+    """A number or array of numbers as a float ndarray (0-d for a number); no text, all finite."""
+    value = real_values(name, values)  # rejects text, also inside a list, and non-finite values
+    return np.asarray(value, dtype=float)
 
 
-def density(altitude, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
+def density(altitude, *, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     """Air density of the exponential atmosphere, Example 13.3 Eq. (h).
 
     Parameters
@@ -55,6 +54,13 @@ def density(altitude, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     -------
     float or numpy.ndarray
         Density rho [kg/m^3], shaped like ``altitude``.
+
+    Examples
+    --------
+    At one scale height the density is 1/e of its sea-level value:
+
+    >>> round(density(7.5e3), 4)
+    0.4507
     """
     h = _finite_array("altitude", altitude)
     require_positive("sea_level_density", sea_level_density)
@@ -63,7 +69,7 @@ def density(altitude, sea_level_density=RHO0, scale_height=SCALE_HEIGHT):
     return float(rho) if rho.ndim == 0 else rho
 
 
-def speed_of_sound(altitude, geopotential=False):
+def speed_of_sound(altitude, *, geopotential=False):
     """Speed of sound of the standard atmosphere, held constant outside its range.
 
     Parameters
@@ -108,7 +114,7 @@ def pressure(altitude):
     return float(p) if p.ndim == 0 else p
 
 
-def mach_number(speed, altitude, geopotential=False):
+def mach_number(speed, altitude, *, geopotential=False):
     """Mach number v / a with a from :func:`speed_of_sound`.
 
     Parameters
@@ -126,5 +132,5 @@ def mach_number(speed, altitude, geopotential=False):
         Mach number [-].
     """
     v = _finite_array("speed", speed)
-    mach = v / speed_of_sound(altitude, geopotential)
+    mach = v / speed_of_sound(altitude, geopotential=geopotential)
     return float(mach) if np.ndim(mach) == 0 else mach

@@ -233,8 +233,9 @@ def test_stage_count_readout_gives_the_chosen_stage_count_and_the_limit():
     explorer = stage_count_explorer()
     explorer.controls["stages"].value = 3
     explorer.controls["max_stages"].value = 2  # the readout does not depend on what is drawn
-    speed = restricted_staging(3, 350.0, 0.15, 0.05, 1.0).burnout_velocity
-    limit = burnout_velocity_limit(350.0, 0.15, 0.05)
+    speed = restricted_staging(3, isp=350.0, structural_ratio=0.15, payload_fraction=0.05,
+                               payload_mass=1.0).burnout_velocity
+    limit = burnout_velocity_limit(350.0, structural_ratio=0.15, payload_fraction=0.05)
     assert f"v_bo = {speed / 1e3:.3f} km/s" in explorer.readout.value
     assert f"v_bo = {limit / 1e3:.3f} km/s" in explorer.readout.value
 
