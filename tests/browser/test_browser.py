@@ -260,6 +260,7 @@ def set_viewport(browser, height, width=WIDTH, mobile=False):
 
 def axe_violations(browser):
     """Serious and critical axe-core violations on the page as it is now."""
+    browser.set_script_timeout(180)  # the API page has some 20 000 elements
     if not browser.execute_script("return typeof window.axe !== 'undefined'"):
         browser.execute_script(AXE.read_text())
     return [v for v in browser.execute_async_script(RUN_AXE)
