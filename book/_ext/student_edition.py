@@ -22,8 +22,9 @@ overrides below (the ``jupyter-book`` command line cannot pass Sphinx settings).
 the main build's execution cache, so no notebook runs twice. Sphinx and myst-nb write their
 working files (doctrees, the executed notebooks with every solution in
 ``jupyter_execute/``) beside the HTML, so the build runs in ``_build/.student-work/`` and
-only the finished HTML is copied to OUTPUT_DIR: everything under ``_build/student/`` can be
-published.
+only the finished HTML is copied to OUTPUT_DIR, and the student reader notebooks (written
+by book/_ext/live) beside it, to ``notebooks/``: everything under ``_build/student/`` can
+be published.
 """
 
 import shutil
@@ -122,6 +123,10 @@ def main(outdir="_build/student/html", builder="html"):
         shutil.rmtree(outdir, ignore_errors=True)
         # .buildinfo: Sphinx's record of the configuration, for its next incremental build
         shutil.copytree(WORK_DIR / builder, outdir, ignore=shutil.ignore_patterns(".buildinfo"))
+        notebooks = WORK_DIR / "notebooks"  # the student reader notebooks (book/_ext/live)
+        if builder == "html" and notebooks.is_dir():
+            shutil.rmtree(outdir.parent / "notebooks", ignore_errors=True)
+            shutil.copytree(notebooks, outdir.parent / "notebooks")
         for stale in ("jupyter_execute", ".doctrees"):  # left there by the former layout
             shutil.rmtree(outdir.parent / stale, ignore_errors=True)
         print(f"The student edition is in {outdir}: publish that folder.")
