@@ -111,7 +111,7 @@ def test_live_figure(browser, server, number):
     button = browser.find_element(By.CSS_SELECTOR, f'[data-live-figure="{number}"]')
     assert button.is_displayed(), "the live button stays hidden: live.js did not run"
     before = _requested_urls(browser)
-    assert not [u for u in before if "/_static/live/" in u and not u.endswith(
+    assert not [u for u in before if "/_static/live/" in u and not u.split("?")[0].endswith(
         ("live.js", "live.css"))], "runtime files were requested before the click"
     figure = browser.find_element(By.ID, button.get_attribute("data-figure-id"))
     image = figure.find_element(By.TAG_NAME, "img")
@@ -128,8 +128,8 @@ def test_live_figure(browser, server, number):
     assert image.get_attribute("src") != static_src and image.get_attribute("data-live-frame")
     readout = box.find_element(By.CSS_SELECTOR, ".live-readout").text
 
-    # Move the first slider (or change the first control) from the keyboard, a few steps.
-    control = box.find_elements(By.CSS_SELECTOR, ".live-controls input, .live-controls select")[0]
+    # Move the first slider from the keyboard, a few steps.
+    control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[0]
     frames = []
     for key in [Keys.ARROW_RIGHT] * 3 + [Keys.ARROW_LEFT] * 6:
         frame = int(image.get_attribute("data-live-frame"))
@@ -192,3 +192,15 @@ def test_exercises_notebook_runs_in_jupyterlite(browser, server):
     timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
     timings["jupyterlite_run_all_to_verdict_s"] = round(time.perf_counter() - started, 1)
     TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
+
+
+def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):
+    """From file:// the page still reads, and a click explains instead of failing."""
+    browser.get((HTML / FIGURES["13.3"]).as_uri())
+    button = browser.find_element(By.CSS_SELECTOR, '[data-live-figure="13.3"]')
+    assert button.is_displayed()
+    browser.execute_script("arguments[0].scrollIntoView(); arguments[0].click();", button)
+    box = button.find_element(By.XPATH, "./ancestor::div[contains(@class,'live-figure')]")
+    WebDriverWait(browser, 10).until(lambda d: "web server" in box.text or "HTTP" in box.text)
+    assert "make serve" in box.text
+    assert not box.find_elements(By.CSS_SELECTOR, ".live-controls")
