@@ -12,7 +12,7 @@ CHROMEDRIVER := /usr/bin/chromedriver
 NPM_CACHE := .cache/npm
 AXE_CORE_VERSION := 4.11.0
 HTML_MANAGER_VERSION := 1.0.15
-NPM_STAMP := $(NPM_CACHE)/.installed-axe-$(AXE_CORE_VERSION)-html-manager-$(HTML_MANAGER_VERSION)
+NPM_STAMP := $(NPM_CACHE)/node_modules/.installed-axe-$(AXE_CORE_VERSION)-html-manager-$(HTML_MANAGER_VERSION)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
