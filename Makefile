@@ -8,10 +8,16 @@ STUDENT_HTML := _build/student/html
 PORT ?= 8000
 CHROMIUM := /usr/bin/chromium
 CHROMEDRIVER := /usr/bin/chromedriver
+# Browser-test tools from npm, pinned here (installed by the $(NPM_STAMP) rule below).
+NPM_CACHE := .cache/npm
+AXE_CORE_VERSION := 4.11.0
+HTML_MANAGER_VERSION := 1.0.15
+NPM_STAMP := $(NPM_CACHE)/node_modules/.installed-axe-$(AXE_CORE_VERSION)-html-manager-$(HTML_MANAGER_VERSION)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live unit-pyodide bench-live
+	bench lock clean clean-notebooks test-live unit-pyodide bench-live serve-student pdf \
+	pdf-student test-pdf
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -59,7 +65,7 @@ endif
 
 # The unit tests, and the numpydoc Examples of every rocketlib module run as doctests.
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser
+	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
 	$(BIN)/python -m pytest --doctest-modules rocketlib -p no:randomly -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
@@ -77,7 +83,7 @@ check-book: book
 check-student: book book-student
 	$(BIN)/python -m pytest tests/book
 
-browser: book
+browser: book $(NPM_STAMP)
 ifeq ($(wildcard $(CHROMIUM)),)
 	@echo "SKIPPED the browser test: $(CHROMIUM) is not installed (apt-get install chromium chromium-driver)"
 else ifeq ($(wildcard $(CHROMEDRIVER)),)
@@ -87,11 +93,33 @@ else
 endif
 
 # The reader notebooks (glued numbers as values, no raw MyST) that `make book` writes.
+# Jupyter refuses to run as root unless told to (containers, CI machines); only then.
 lab: book
-	$(BIN)/jupyter lab _build/notebooks
+	$(BIN)/jupyter lab _build/notebooks $(if $(filter 0,$(shell id -u)),--allow-root)
 
 serve:
 	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(HTML) $(PORT)
+
+serve-student:
+	$(BIN)/python -m http.server --bind 127.0.0.1 --directory $(STUDENT_HTML) $(PORT)
+
+# Paper: the single-page HTML build printed by headless Chromium (book/_ext/print_pdf.py;
+# Jupyter Book's pdfhtml would download a browser). The instructor's PDF prints every
+# solution open; the student's is built from the student edition, which has none.
+PDF := _build/pdf
+pdf: $(STAMP)
+	$(BIN)/jupyter-book build . --builder singlehtml --warningiserror --keep-going
+	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml $(PDF)/rocket-vehicle-dynamics.pdf \
+		--open-solutions --edition "Instructor's edition, with solutions"
+
+pdf-student: $(STAMP)
+	$(BIN)/python book/_ext/student_edition.py _build/singlehtml-student --builder singlehtml
+	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml-student \
+		$(PDF)/rocket-vehicle-dynamics-student.pdf --edition "Student edition"
+
+# Slower than `make test` (two more builds and two prints): run before a release.
+test-pdf: pdf pdf-student
+	$(BIN)/python -m pytest tests/pdf
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gravity_turn.py
@@ -124,3 +152,14 @@ lock: $(STAMP)
 
 clean:
 	rm -rf _build
+
+# Browser-test tools from npm, pinned here, kept in .cache/ (outside _build, so `make clean`
+# keeps them) and loaded by tests/browser from these files, never from a CDN: axe-core (the
+# accessibility rules run on every page) and the ipywidgets HTML manager (draws the
+# explorers' controls offline, to measure them).
+$(NPM_STAMP):
+	@if command -v npm >/dev/null; then \
+		npm install --prefix $(NPM_CACHE) --no-audit --no-fund --ignore-scripts --save-exact \
+			axe-core@$(AXE_CORE_VERSION) @jupyter-widgets/html-manager@$(HTML_MANAGER_VERSION) \
+		&& touch $@; \
+	else echo "npm not found: the browser test skips axe-core and the explorer controls"; fi

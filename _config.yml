@@ -41,12 +41,17 @@ sphinx:
     student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
     unique_scripts: book/_ext  # Sphinx 7.4 writes some inline scripts twice: a console error
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
+    single_page: book/_ext  # `make pdf`: the single-page build renders what the HTML one does
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true
     suppress_warnings: []
     html_static_path: [book/_static]
     html_css_files: [book.css, [print.css, {media: print}]]
+    # Accessibility and narrow-screen fixes (book/_static/book.js explains them); two of
+    # pydata-sphinx-theme's header buttons are overridden in book/_templates.
+    html_js_files: [[book.js, {defer: defer}]]
+    templates_path: [book/_templates]
     # pydata-sphinx-theme 0.17 puts back a top bar holding a second search button, which
     # sphinx-book-theme leaves out (it has one in the sidebar)
     html_theme_options: {navbar_persistent: []}
