@@ -638,7 +638,6 @@ class GravityTurnPlot:
         self._show_ticks(False)
 
 
-_GravityTurnPlot = GravityTurnPlot  # the former private name, until nothing uses it
 
 
 # Example 13.3's vehicle (rocketlib.examples), with the thrust as the chapter's program set it,
@@ -691,7 +690,7 @@ def gravity_turn_figure(pitchover_altitude=_EX.pitchover_altitude,
     matplotlib.figure.Figure
         The two-panel figure.
     """
-    plot = _GravityTurnPlot()
+    plot = GravityTurnPlot()
     plot.update(pitchover_altitude=pitchover_altitude, pitchover_angle_deg=pitchover_angle_deg,
                 thrust_to_weight=thrust_to_weight, isp=isp, mass_ratio=mass_ratio,
                 diameter=diameter, drag_coefficient=drag_coefficient, m0=m0)
@@ -944,12 +943,11 @@ def payload_ratio_figure(structural_ratios=(0.05, 0.1, 0.15, 0.2, 0.3), max_payl
     matplotlib.figure.Figure
         One axes with a labelled curve per structural ratio.
     """
-    plot = _PayloadRatioPlot()
+    plot = PayloadRatioPlot()
     plot.update(structural_ratios=structural_ratios, max_payload_ratio=max_payload_ratio)
     return plot.figure
 
 
-_PayloadRatioPlot = PayloadRatioPlot  # the former private name, until nothing uses it
 
 
 # --------------------------------------------------------------------------------------------
@@ -1052,13 +1050,12 @@ def stage_count_figure(isp=350.0, payload_fraction=0.05, structural_ratio=0.15, 
     matplotlib.figure.Figure
         Burnout speed [km/s] against N.
     """
-    plot = _StageCountPlot()
+    plot = StageCountPlot()
     plot.update(isp=isp, payload_fraction=payload_fraction, structural_ratio=structural_ratio,
                 max_stages=max_stages)
     return plot.figure
 
 
-_StageCountPlot = StageCountPlot  # the former private name, until nothing uses it
 
 
 # --------------------------------------------------------------------------------------------

@@ -243,7 +243,7 @@ def test_gravity_turn_programming_errors_still_raise():
 
 
 def test_gravity_turn_redraws_in_place():
-    plot = figures._GravityTurnPlot()
+    plot = figures.GravityTurnPlot()
     plot.update(**PLOT_INPUTS)
     artists = list(plot.ax_path.lines)
     plot.update(**{**PLOT_INPUTS, "thrust_to_weight": 0.9})
