@@ -131,7 +131,7 @@ def _app(live_ok_fetch):
         if not live_ok_fetch:
             raise ConnectionError("registry unreachable")
 
-    return SimpleNamespace(builder=SimpleNamespace(format="html"), fetch=fetch)
+    return SimpleNamespace(builder=SimpleNamespace(name="html", format="html"), fetch=fetch)
 
 
 def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):

@@ -50,7 +50,7 @@ ASSETS = ("live.js", "live.css", "worker.js", "host.py")
 def _init(app):
     app.live_pages = set()
     app.live_ok = app.lite_ok = False
-    if os.environ.get("LIVE_BOOK", "1") == "0" or app.builder.format != "html":
+    if os.environ.get("LIVE_BOOK", "1") == "0" or app.builder.name != "html":
         return
     try:
         runtime.fetch()
@@ -146,7 +146,7 @@ def _reader_notebooks(app):
 
 
 def _finish(app, exception):
-    if exception is not None or app.builder.format != "html":
+    if exception is not None or app.builder.name != "html":
         return
     written = _reader_notebooks(app)
     where = Path(app.outdir).parent / "notebooks"
