@@ -16,7 +16,7 @@ NPM_STAMP := $(NPM_CACHE)/node_modules/.installed-axe-$(AXE_CORE_VERSION)-html-m
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live unit-pyodide bench-live serve-student pdf \
+	bench lock clean clean-notebooks test-live unit-pyodide bench-live live-runtime serve-student pdf \
 	pdf-student test-pdf
 
 $(STAMP): pyproject.toml constraints.txt
@@ -64,7 +64,13 @@ else
 endif
 
 # The unit tests, and the numpydoc Examples of every rocketlib module run as doctests.
-unit: $(STAMP)
+# The live book's verified runtime in .cache/live (the book needs it too): fetched before the
+# unit tests, whose supply-chain tests check it. Without the registries the book is built
+# without its live parts and those tests say why they skipped.
+live-runtime: $(STAMP)
+	-$(BIN)/python book/_ext/live/runtime.py fetch
+
+unit: $(STAMP) live-runtime
 	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
 	$(BIN)/python -m pytest --doctest-modules rocketlib -p no:randomly -q
 
@@ -138,7 +144,7 @@ ifeq ($(shell command -v node),)
 else
 	$(BIN)/python book/_ext/live/runtime.py assemble $(LIVE_TEST_RUNTIME) --tests
 	node tests/pyodide/run_tests.mjs $(LIVE_TEST_RUNTIME) tests --ignore=tests/book \
-		--ignore=tests/browser -q
+		--ignore=tests/browser --ignore=tests/pdf -q
 endif
 
 # Where the cold start and a slider move spend their time under Pyodide (Node, no browser).
