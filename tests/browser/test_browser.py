@@ -9,7 +9,8 @@ shows an image; every link into the book resolves, down to its #fragment. Print 
 the navigation. Full-page screenshots, light and dark, go to _build/screenshots/.
 
 Accessibility: axe-core (pinned in the Makefile, loaded from .cache/npm, never a CDN) finds
-no serious or critical violation on any page, light or dark. On a phone (390 x 844) no page
+no serious or critical violation on any page, light (make test) or dark (make test-dark). On
+a phone (390 x 844) no page
 is wider than the screen, a display equation wider than the column scrolls in its own box
 with a visible cue, and figure text stays >= 9 px. Every figure has a text alternative that
 says what it shows (test_figures_have_descriptive_alt). The explorers' controls, drawn by
@@ -24,6 +25,7 @@ same section, shown (not inside a collapsed solution).
 import base64
 import http.server
 import json
+import os
 import re
 import threading
 import urllib.error
@@ -47,6 +49,9 @@ HTML = ROOT / "_build" / "html"
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 NPM = ROOT / ".cache" / "npm" / "node_modules"
 AXE = NPM / "axe-core" / "axe.min.js"
+# The colour themes every page is checked (axe-core) and photographed in. `make test` checks
+# the light theme; `make test-dark` (in .ci/run, with the other slower checks) the dark one.
+THEMES = os.environ.get("BOOK_THEMES", "light").split(",")
 HTML_MANAGER = NPM / "@jupyter-widgets" / "html-manager" / "dist"
 PHONE = (390, 844)
 LEGIBLE_PX = 9  # smallest figure text on screen
@@ -292,9 +297,10 @@ def save_screenshot(browser, path):
 
 def save_screenshots(browser, page, screenshots):
     name = page.removesuffix(".html").replace("/", "__")
-    save_screenshot(browser, screenshots / f"{name}.png")
-    browser.execute_script("document.documentElement.dataset.theme = 'dark'")
-    save_screenshot(browser, screenshots / f"{name}-dark.png")
+    for theme in THEMES:
+        browser.execute_script(f"document.documentElement.dataset.theme = '{theme}'")
+        suffix = "" if theme == "light" else f"-{theme}"
+        save_screenshot(browser, screenshots / f"{name}{suffix}.png")
     browser.execute_script("document.documentElement.dataset.theme = 'light'")
 
 
@@ -313,7 +319,7 @@ def test_page(page, server, browser, screenshots):
             "const s = document.createElement('style');"
             "s.textContent = '*, *::before, *::after { transition: none !important; }';"
             "document.head.appendChild(s);")
-        for theme in ("light", "dark"):
+        for theme in THEMES:
             browser.execute_script(f"document.documentElement.dataset.theme = '{theme}'")
             violations[theme] = axe_violations(browser)
         browser.execute_script("document.documentElement.dataset.theme = 'light'")

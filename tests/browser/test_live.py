@@ -162,6 +162,7 @@ def test_live_figure(browser, server, number):
 
 @pytest.mark.skipif(not (HTML / "_lite" / "notebooks" / "index.html").exists(),
                     reason="JupyterLite was not built")
+@pytest.mark.skipif(not os.environ.get("LIVE_ALL"), reason="in make test-live (LIVE_ALL=1)")
 def test_exercises_notebook_runs_in_jupyterlite(browser, server):
     """An exercises page's launcher opens its notebook in JupyterLite; Run All checks answers."""
     browser.get_log("performance")
