@@ -39,8 +39,10 @@ def test_physics_never_imports_presentation_or_data(module):
 
 def test_every_module_is_accounted_for():
     modules = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__"}
-    assert modules == set(PHYSICS) | {"book", "examples", "figures", "widgets"}
+    assert modules == set(PHYSICS) | {"book", "examples", "widgets"}
     assert (PACKAGE / "exercises" / "__init__.py").exists()
+    figures = {p.stem for p in (PACKAGE / "figures").glob("*.py")}
+    assert figures == {"__init__", "style", "diagrams", "ascent", "staging"}
 
 
 # Public functions of three or more inputs that are not (yet) keyword-only after the first:
