@@ -42,7 +42,11 @@ _C5 = np.array([16 / 135, 0.0, 6656 / 12825, 28561 / 56430, -9 / 50, 2 / 55])
 _EPS = np.finfo(float).eps
 
 
-def rkf45(rates, t_span, y0, tol=1e-8, stop=None):
+RKF45_TOLERANCE = 1e-8
+"""The error tolerance of the chapter's rkf45 routine (Appendix D.4), its default here."""
+
+
+def rkf45(rates, t_span, y0, tol=RKF45_TOLERANCE, stop=None):
     """Integrate ``dy/dt = rates(t, y)`` with the chapter's RKF4(5) method.
 
     Parameters

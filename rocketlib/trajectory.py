@@ -43,6 +43,7 @@ from scipy.optimize import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     frozen_array,
+    real_values,
     require_greater,
     require_in_interval,
     require_positive,
@@ -82,9 +83,9 @@ def gravity(altitude):
     float or numpy.ndarray
         g = g0 / (1 + h/R_E)^2 [m/s^2].
     """
-    h = np.asarray(altitude, dtype=float)
-    if not np.all(np.isfinite(h)) or np.any(h <= -R_EARTH):
-        raise ValueError(f"altitude must be finite and above the earth's centre, got {altitude}")
+    h = np.asarray(real_values("altitude", altitude))
+    if np.any(h <= -R_EARTH):
+        raise ValueError(f"altitude must be above the earth's centre (> -R_E), got {altitude}")
     g = _g(h)
     return float(g) if g.ndim == 0 else g
 
@@ -104,11 +105,11 @@ def dynamic_pressure(speed, altitude):
     float or numpy.ndarray
         q [Pa].
     """
-    q = 0.5 * density(altitude) * np.asarray(speed, dtype=float) ** 2
+    q = 0.5 * density(altitude) * np.asarray(real_values("speed", speed)) ** 2
     return float(q) if np.ndim(q) == 0 else q
 
 
-def flight_path_angle_rate(speed, gamma_deg, altitude):
+def flight_path_angle_rate(speed, *, gamma_deg, altitude):
     """Rate of change of the flight-path angle, Eq. (13.7) [deg/s].
 
     Parameters
@@ -660,6 +661,16 @@ def simulate_gravity_turn(
     ------
     ValueError
         For impossible input, including a liftoff thrust-to-weight <= 1.
+
+    Examples
+    --------
+    Example 13.3, whose printed burnout speed is 5.737 km/s and whose losses are
+    0.298 km/s to drag and 1.410 km/s to gravity:
+
+    >>> from rocketlib.examples import EXAMPLE_13_3
+    >>> r = simulate_gravity_turn(**EXAMPLE_13_3.gravity_turn_inputs())
+    >>> round(r.burnout_speed / 1e3, 2), round(r.drag_loss / 1e3, 2), round(r.gravity_loss / 1e3, 2)
+    (5.74, 0.3, 1.41)
     """
     veh = _vehicle(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitchover_altitude,
                    pitchover_angle_deg)

@@ -45,10 +45,9 @@ def test_every_module_is_accounted_for():
     assert figures == {"__init__", "style", "diagrams", "ascent", "staging"}
 
 
-# Public functions of three or more inputs that are not (yet) keyword-only after the first:
-# flight_path_angle_rate lives in trajectory.py, whose internals another change owns;
+# Public functions of three or more inputs that are not keyword-only after the first:
 # rkf45 takes an integrator's arguments, not physical inputs.
-NOT_YET_KEYWORD_ONLY = {"flight_path_angle_rate", "rkf45"}
+NOT_YET_KEYWORD_ONLY = {"rkf45"}
 
 
 def test_three_or_more_inputs_are_keyword_only_after_the_first():

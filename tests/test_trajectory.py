@@ -45,15 +45,18 @@ def test_in_chapter_units_has_the_lines_of_the_program_output():
 
 def test_flight_path_angle_rate_example_in_13_2():
     # Section 13.2: gamma = 85 deg, v = 110 m/s, h = 2 km gives dgamma/dt = -0.44 deg/s
-    assert flight_path_angle_rate(110.0, 85.0, 2e3) == pytest.approx(-0.44, abs=0.005)
+    rate = flight_path_angle_rate(110.0, gamma_deg=85.0, altitude=2e3)
+    assert rate == pytest.approx(-0.44, abs=0.005)
 
 
 def test_flight_path_angle_rate_vanishes_at_circular_speed_and_vertical():
     # Eq. (13.7): no turning when v^2/(R_E + h) = g, nor when flying straight up.
     h = 200e3
     v_circ = math.sqrt(gravity(h) * (6378e3 + h))
-    assert flight_path_angle_rate(v_circ, 10.0, h) == pytest.approx(0.0, abs=1e-12)
-    assert flight_path_angle_rate(300.0, 90.0, 1e3) == pytest.approx(0.0, abs=1e-12)
+    at_circular_speed = flight_path_angle_rate(v_circ, gamma_deg=10.0, altitude=h)
+    straight_up = flight_path_angle_rate(300.0, gamma_deg=90.0, altitude=1e3)
+    assert at_circular_speed == pytest.approx(0.0, abs=1e-12)
+    assert straight_up == pytest.approx(0.0, abs=1e-12)
 
 
 def test_dynamic_pressure_eq_13_1():
@@ -253,7 +256,8 @@ def test_bad_input(name, value, message):
 )
 def test_flight_path_angle_rate_bad_input(args, message):
     with pytest.raises(ValueError, match=message):
-        flight_path_angle_rate(*args)
+        speed, gamma_deg, altitude = args
+        flight_path_angle_rate(speed, gamma_deg=gamma_deg, altitude=altitude)
 
 
 def test_rkf45_integrates_exponential_growth():
@@ -274,3 +278,10 @@ def test_rkf45_stop_and_bad_span():
         rkf45(lambda t, y: y, (1.0, 1.0), [1.0])
     with pytest.raises(ValueError, match="tol must be > 0"):
         rkf45(lambda t, y: y, (0.0, 1.0), [1.0], tol=0.0)
+
+
+def test_gravity_and_dynamic_pressure_reject_text():
+    with pytest.raises(ValueError, match="altitude must be a real number"):
+        gravity("1000")
+    with pytest.raises(ValueError, match="speed must be a real number"):
+        dynamic_pressure("100", 0.0)

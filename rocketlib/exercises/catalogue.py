@@ -70,7 +70,7 @@ _EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
     parts=(Part("gamma_rate", "rate of change of the flight-path angle", "deg/s"),),
 )
 def _e13_2_1():
-    return {"gamma_rate": flight_path_angle_rate(250.0, 80.0, 5e3)}
+    return {"gamma_rate": flight_path_angle_rate(250.0, gamma_deg=80.0, altitude=5e3)}
 
 
 @exercise(
@@ -100,7 +100,7 @@ def _e13_2_2():
 )
 def _e13_2_3():
     def excess(v):
-        return flight_path_angle_rate(v, 30.0, 50e3) + 0.1
+        return flight_path_angle_rate(v, gamma_deg=30.0, altitude=50e3) + 0.1
 
     return {"speed": brentq(excess, 1.0, math.sqrt(gravity(50e3) * (R_EARTH + 50e3)))}
 
