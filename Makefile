@@ -16,7 +16,7 @@ NPM_STAMP := $(NPM_CACHE)/node_modules/.installed-axe-$(AXE_CORE_VERSION)-html-m
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live unit-pyodide bench-live live-runtime test-dark serve-student pdf \
+	bench lock clean clean-notebooks test-live unit-pyodide bench-live live-runtime test-pages serve-student pdf \
 	pdf-student test-pdf
 
 $(STAMP): pyproject.toml constraints.txt
@@ -138,10 +138,11 @@ LIVE_TEST_RUNTIME := .cache/live/test-runtime
 test-live: book unit-pyodide
 	LIVE_ALL=1 $(BIN)/python -m pytest tests/browser/test_live.py
 
-# Every page again in the dark colour theme: axe-core, and its screenshots (`make test` checks
-# the light theme). `.ci/run` runs it.
-test-dark: browser
-	BOOK_THEMES=dark $(BIN)/python -m pytest tests/browser/test_browser.py -k test_page
+# Every page again: in the dark colour theme (axe-core and screenshots; `make test` checks the
+# light one) and at phone size (390 x 844). `.ci/run` runs it.
+test-pages: browser
+	BOOK_THEMES=dark BOOK_PHONE=1 $(BIN)/python -m pytest tests/browser/test_browser.py \
+		-k "test_page or test_phone_layout"
 
 unit-pyodide: $(STAMP)
 ifeq ($(shell command -v node),)

@@ -9,8 +9,8 @@ shows an image; every link into the book resolves, down to its #fragment. Print 
 the navigation. Full-page screenshots, light and dark, go to _build/screenshots/.
 
 Accessibility: axe-core (pinned in the Makefile, loaded from .cache/npm, never a CDN) finds
-no serious or critical violation on any page, light (make test) or dark (make test-dark). On
-a phone (390 x 844) no page
+no serious or critical violation on any page, light (make test) or dark (make test-pages). On
+a phone (390 x 844; make test-pages) no page
 is wider than the screen, a display equation wider than the column scrolls in its own box
 with a visible cue, and figure text stays >= 9 px. Every figure has a text alternative that
 says what it shows (test_figures_have_descriptive_alt). The explorers' controls, drawn by
@@ -52,6 +52,8 @@ AXE = NPM / "axe-core" / "axe.min.js"
 # The colour themes every page is checked (axe-core) and photographed in. `make test` checks
 # the light theme; `make test-dark` (in .ci/run, with the other slower checks) the dark one.
 THEMES = os.environ.get("BOOK_THEMES", "light").split(",")
+# `make test-pages` (in .ci/run) also checks every page at phone size; `make test` does not.
+PHONE = os.environ.get("BOOK_PHONE") == "1"
 HTML_MANAGER = NPM / "@jupyter-widgets" / "html-manager" / "dist"
 PHONE = (390, 844)
 LEGIBLE_PX = 9  # smallest figure text on screen
@@ -372,6 +374,7 @@ def test_axe_core_is_installed():
         pytest.skip(f"{AXE} missing (npm not installed?): pages were not checked with axe-core")
 
 
+@pytest.mark.skipif(not PHONE, reason="phone layout: in make test-pages (BOOK_PHONE=1)")
 @pytest.mark.parametrize("page", PAGES)
 def test_phone_layout(page, server, browser, screenshots):
     width, height = PHONE
@@ -398,8 +401,8 @@ def test_phone_layout(page, server, browser, screenshots):
 PATH_LIKE = re.compile(r"(^|/)[\w.-]+\.(png|jpe?g|gif|svg|webp)$|_images/|^\.\./", re.IGNORECASE)
 
 
-# Expected to fail until the notebooks give every figure an alt text (issue 11; the
-# notebooks are written by others): Sphinx falls back to the image's file path.
+# Every figure's alt text is written with its caption in the notebook; without one, Sphinx
+# falls back to the image's file path, which this catches.
 @pytest.mark.parametrize("page", PAGES)
 def test_figures_have_descriptive_alt(page):
     soup = BeautifulSoup((HTML / page).read_text(), "html.parser")
