@@ -129,8 +129,9 @@ def test_live_figure(browser, server, number):
     assert image.get_attribute("src") != static_src and image.get_attribute("data-live-frame")
     readout = box.find_element(By.CSS_SELECTOR, ".live-readout").text
 
-    # Move the first slider from the keyboard, a few steps.
-    control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[0]
+    # Move the last slider from the keyboard, a few steps: a setting that changes the results
+    # the readout states (drag coefficient; the chosen point of Figs 13.4 and 13.8).
+    control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[-1]
     frames = []
     for key in [Keys.ARROW_RIGHT] * 3 + [Keys.ARROW_LEFT] * 6:
         frame = int(image.get_attribute("data-live-frame"))
