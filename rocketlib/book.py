@@ -108,7 +108,7 @@ def display_math(latex):
     Returns
     -------
     IPython.display.Markdown
-        ``$$ latex $$`` as Markdown.
+        The equation between display-math delimiters, as Markdown.
     """
     from IPython.display import Markdown
 
