@@ -132,16 +132,20 @@ def test_live_figure(browser, server, number):
     # Move the last slider from the keyboard, a few steps: a setting that changes the results
     # the readout states (drag coefficient; the chosen point of Figs 13.4 and 13.8).
     control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[-1]
-    frames = []
-    for key in [Keys.ARROW_RIGHT] * 3 + [Keys.ARROW_LEFT] * 6:
+    frames, readouts = [], []
+    for key in [Keys.ARROW_LEFT] * 3 + [Keys.ARROW_RIGHT] * 6:
         frame = int(image.get_attribute("data-live-frame"))
+        value = control.get_attribute("value")
         moved = time.perf_counter()
         control.send_keys(key)
+        if control.get_attribute("value") == value:
+            continue  # at the end of its range: nothing to redraw
         WebDriverWait(browser, 30, poll_frequency=0.01).until(
             lambda d, f=frame: int(image.get_attribute("data-live-frame")) > f)
         frames.append((time.perf_counter() - moved) * 1e3)
-    assert box.find_element(By.CSS_SELECTOR, ".live-readout").text != readout or not readout, \
-        "the readout did not change after the move"
+        readouts.append(box.find_element(By.CSS_SELECTOR, ".live-readout").text)
+    assert len(frames) >= 3, "the slider did not move"
+    assert any(r != readout for r in readouts), "the readout did not change after the moves"
 
     urls = _requested_urls(browser)
     assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
