@@ -27,6 +27,7 @@ import http.server
 import json
 import os
 import re
+import sys
 import threading
 import urllib.error
 import urllib.request
@@ -43,6 +44,9 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
 
 from rocketlib.figures import _SMALL_SIZE, DPI
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_ext"))
+from print_pdf import WAIT_UNTIL_RENDERED  # noqa: E402  (MathJax, fonts, images: as printed)
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -76,16 +80,6 @@ pytestmark = pytest.mark.skipif(
     not (CHROMIUM.exists() and CHROMEDRIVER.exists()),
     reason="browser test skipped: /usr/bin/chromium and /usr/bin/chromedriver not installed",
 )
-
-WAIT_UNTIL_RENDERED = """
-const done = arguments[arguments.length - 1];
-const startup = window.MathJax && window.MathJax.startup;
-Promise.resolve(startup && startup.promise)
-  .then(() => document.fonts.ready)
-  .then(() => Promise.all([...document.images].map((img) => img.complete
-      || new Promise((resolve) => { img.onload = img.onerror = resolve; }))))
-  .then(() => done(null), (error) => done(String(error)));
-"""
 
 INSPECT_PAGE = """
 const text = (root, drop) => {
