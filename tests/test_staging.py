@@ -279,8 +279,9 @@ def test_example_13_7_second_order_check(example_13_7):
 # The direct minimisations below are references computed with SLSQP. scipy 1.16 rewrote it;
 # the older one (scipy 1.14, in Pyodide) stops short on some of these designs, so there the
 # reference itself is not trustworthy and these tests do not run.
+NEW_SLSQP = Version(scipy.__version__) >= Version("1.16")
 needs_new_slsqp = pytest.mark.skipif(
-    Version(scipy.__version__) < Version("1.16"),
+    not NEW_SLSQP,
     reason="the SLSQP reference minimiser before scipy 1.16 fails on some of these designs",
 )
 
@@ -554,10 +555,49 @@ def test_burnout_speed_range_of_example_13_7():
     assert not above.idle.any() and above.mass_ratios[2] == pytest.approx(1.0, abs=2e-3)
 
 
-def _brute_force_total_mass(isp, eps, v, m_pl):
-    """Lightest vehicle by SLSQP over u_i = ln n_i in [0, ln(1/eps_i)), sum c_i u_i = v.
+def _stack_from_top(n, eps, m_pl):
+    """Total mass of the stack, built by hand from the top: Eq. (13.75) for each stage."""
+    mass = m_pl
+    for n_i, e_i in zip(n[::-1], eps[::-1], strict=True):
+        mass += (n_i - 1) / (1 - n_i * e_i) * mass
+    return mass
 
-    The masses are stacked by hand from the top (Eq. 13.75 per stage), not with rocketlib.
+
+def _kkt_total_mass(isp, eps, v, m_pl):
+    """Lightest vehicle from the optimality conditions of Eq. (13.79), by bisection.
+
+    In u_i = ln n_i the objective of Eq. (13.79) is convex (its second derivative is
+    eps n / (1 - eps n)^2 > 0) and the constraint of Eq. (13.81) is linear, so its
+    Karush-Kuhn-Tucker point is the global minimum. Stationarity gives
+    1 / (1 - eps_i n_i) = eta c_i, that is Eq. (13.87), and a stage whose n_i would fall
+    below 1 sits on its bound n_i = 1 (idle). The burnout speed sum c_i ln n_i(eta) rises
+    with eta from 0, where eta = min 1/(c_i (1 - eps_i)), towards sum c_i ln(1/eps_i), so
+    bisection on eta always brackets the answer: no minimiser that can stop short.
+    """
+    c, eps = np.asarray(isp) * G0, np.asarray(eps)
+
+    def ratios(eta):
+        return np.maximum(1.0, (c * eta - 1) / (c * eps * eta))
+
+    low = float(np.min(1 / (c * (1 - eps))))
+    high = 2 * low
+    while c @ np.log(ratios(high)) < v:
+        high *= 2
+    for _ in range(200):  # halves the bracket to the last bit of a double
+        mid = 0.5 * (low + high)
+        if mid in (low, high):
+            break
+        low, high = (mid, high) if c @ np.log(ratios(mid)) < v else (low, mid)
+    n = ratios(high)
+    return _stack_from_top(n, eps, m_pl), np.log(n)
+
+
+def _slsqp_total_mass(isp, eps, v, m_pl):
+    """The lightest vehicle SLSQP finds over u_i = ln n_i, from several starts.
+
+    SLSQP alone can stop short ("Positive directional derivative for linesearch") on
+    some designs, and which ones depends on the CPU's floating-point kernels; of three
+    starts at least one must succeed. None for a design where all of them fail.
     """
     c, eps = np.asarray(isp) * G0, np.asarray(eps)
     u_max = np.log(1 / eps)
@@ -566,38 +606,60 @@ def _brute_force_total_mass(isp, eps, v, m_pl):
         n = np.exp(u)
         return float(np.sum(np.log((1 - eps) * n / (1 - eps * n))))
 
-    start = u_max * v / float(np.sum(c * u_max))  # the same fraction of each stage's limit
-    best = minimize(log_mass, start, method="SLSQP",
-                    bounds=[(0.0, b * (1 - 1e-9)) for b in u_max],
-                    constraints=[{"type": "eq", "fun": lambda u: (c @ u - v) / v}],
-                    options={"ftol": 1e-15, "maxiter": 1000})
-    assert best.success, best.message
-    mass = m_pl
-    for n_i, e_i in zip(np.exp(best.x)[::-1], eps[::-1], strict=True):
-        mass += (n_i - 1) / (1 - n_i * e_i) * mass
-    return mass, best.x
+    share = u_max * v / float(np.sum(c * u_max))  # the same fraction of each stage's limit
+    best_stage = np.zeros_like(u_max)
+    best_stage[np.argmax(c * (1 - eps))] = 1.0
+    cheapest = best_stage * v / float(c @ best_stage)  # all on the stage with most c (1 - eps)
+    middle = np.minimum(0.5 * (share + cheapest), u_max * (1 - 1e-9))
+    found = []
+    for start in (share, cheapest, middle):
+        result = minimize(log_mass, start, method="SLSQP",
+                          bounds=[(0.0, b * (1 - 1e-9)) for b in u_max],
+                          constraints=[{"type": "eq", "fun": lambda u: (c @ u - v) / v}],
+                          options={"ftol": 1e-15, "maxiter": 1000})
+        if result.success:
+            found.append(_stack_from_top(np.exp(result.x), eps, m_pl))
+    return min(found) if found else None
 
 
-@needs_new_slsqp
-def test_optimal_staging_against_brute_force_on_random_designs():
+def test_kkt_reference_reproduces_example_13_7():
+    # The reference below must itself give the printed optimum: 191,200 kg in all.
+    mass, u = _kkt_total_mass(EX_13_7["isp"], EX_13_7["structural_ratio"],
+                              EX_13_7["burnout_velocity"], EX_13_7["payload_mass"])
+    assert mass == pytest.approx(191_200, rel=5e-4)
+    assert np.exp(u) == pytest.approx([4.541, 2.507, 1.361], abs=5e-4)
+
+
+def test_optimal_staging_against_independent_references_on_random_designs():
     # 1-5 stages with random Isp and eps at random speeds, a good share of them low enough
-    # for some stages to be idle (seeded: the same designs on every run).
+    # for some stages to be idle (seeded: the same designs on every run), and the design
+    # on which a single SLSQP start fails on some CPUs.
     rng = np.random.default_rng(20261215)
-    idle_designs = 0
+    designs = []
     for _ in range(60):
         n = int(rng.integers(1, 6))
         isp = rng.uniform(200.0, 460.0, n)
         eps = rng.uniform(0.05, 0.3, n)
         limit = float(np.sum(isp * G0 * np.log(1 / eps)))
-        v = limit * rng.uniform(0.02, 0.85)
+        designs.append((isp, eps, limit * rng.uniform(0.02, 0.85)))
+    designs.append(([220.93, 429.11, 348.22, 446.40, 289.54],
+                    [0.2620, 0.0899, 0.2610, 0.1773, 0.0769], 3893.4))
+    idle_designs = slsqp_checked = 0
+    for isp, eps, v in designs:
         r = optimal_staging(v, isp=isp, structural_ratio=eps, payload_mass=1000.0)
-        mass, u = _brute_force_total_mass(isp, eps, v, 1000.0)
-        assert r.total_mass == pytest.approx(mass, rel=1e-6)
-        assert r.total_mass <= mass * (1 + 1e-9)  # never heavier than what SLSQP finds
-        assert r.idle.tolist() == (u < 1e-6).tolist()
+        mass, u = _kkt_total_mass(isp, eps, v, 1000.0)
+        assert r.total_mass == pytest.approx(mass, rel=1e-9)
+        assert r.idle.tolist() == (u < 1e-9).tolist()
         assert r.stage_delta_vs.sum() == pytest.approx(v, rel=1e-12)
+        slsqp = _slsqp_total_mass(isp, eps, v, 1000.0)
+        if slsqp is not None:  # a local search never beats the global optimum
+            assert slsqp >= r.total_mass * (1 - 1e-9)
+            if NEW_SLSQP:  # the older SLSQP may stop short of it and call that a success
+                assert slsqp == pytest.approx(r.total_mass, rel=1e-6)
+                slsqp_checked += 1
         idle_designs += bool(r.idle.any())
     assert idle_designs >= 10
+    assert slsqp_checked >= 0.9 * len(designs) or not NEW_SLSQP
 
 
 # ---------------------------------------------------------------------------------------
