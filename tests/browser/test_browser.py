@@ -59,11 +59,11 @@ THEMES = os.environ.get("BOOK_THEMES", "light").split(",")
 # `make test-pages` (in .ci/run) also checks every page at phone size; `make test` does not.
 PHONE = os.environ.get("BOOK_PHONE") == "1"
 HTML_MANAGER = NPM / "@jupyter-widgets" / "html-manager" / "dist"
-PHONE = (390, 844)
+PHONE_SIZE = (390, 844)  # CSS px, portrait
 LEGIBLE_PX = 9  # smallest figure text on screen
 SMALLEST_FIGURE_TEXT_PX = _SMALL_SIZE / 72 * DPI  # in a figure's PNG at its own size
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMEDRIVER = Path("/usr/bin/chromedriver")
+CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
+CHROMEDRIVER = Path(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
 WIDTH = 1280
 # index.html only redirects to the root page; _static/ and _sources/ hold no pages
 PAGES = sorted(
@@ -78,7 +78,7 @@ WIDGET_REPR = re.compile(r"\b[A-Z]\w*\((children|value|description|layout)=")
 
 pytestmark = pytest.mark.skipif(
     not (CHROMIUM.exists() and CHROMEDRIVER.exists()),
-    reason="browser test skipped: /usr/bin/chromium and /usr/bin/chromedriver not installed",
+    reason=f"browser test skipped: {CHROMIUM} and {CHROMEDRIVER} not installed",
 )
 
 INSPECT_PAGE = """
@@ -371,7 +371,7 @@ def test_axe_core_is_installed():
 @pytest.mark.skipif(not PHONE, reason="phone layout: in make test-pages (BOOK_PHONE=1)")
 @pytest.mark.parametrize("page", PAGES)
 def test_phone_layout(page, server, browser, screenshots):
-    width, height = PHONE
+    width, height = PHONE_SIZE
     set_viewport(browser, height, width=width, mobile=True)
     try:
         browser.get(urljoin(server, page))
