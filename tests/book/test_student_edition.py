@@ -134,6 +134,7 @@ def test_student_edition_has_no_solution(sources):
         leaked = [piece for piece in pieces if piece in text]
         assert not leaked, f"{path.relative_to(PUBLISHED)} shows solution text"
         if path.suffix in (".html", ".js", ".inv", ".ipynb", ".txt"):
-            named = [label for label in labels if re.search(rf"(?<![\w-]){re.escape(label)}"
-                                                            rf"(?![\w-])", text)]
+            # the plain substring test first: the regex alone costs a minute over the runtime
+            named = [label for label in labels if label in text and re.search(
+                rf"(?<![\w-]){re.escape(label)}(?![\w-])", text)]
             assert not named, f"{path.relative_to(PUBLISHED)} names a solution's label"
