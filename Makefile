@@ -6,8 +6,10 @@ STAMP := $(VENV)/.installed-stamp
 HTML := _build/html
 STUDENT_HTML := _build/student/html
 PORT ?= 8000
-CHROMIUM := /usr/bin/chromium
-CHROMEDRIVER := /usr/bin/chromedriver
+# Debian's chromium by default; the GitHub workflow points these at the runner image's Chrome.
+# Exported: the browser tests and the PDF printer read them too.
+export CHROMIUM ?= /usr/bin/chromium
+export CHROMEDRIVER ?= /usr/bin/chromedriver
 # Browser-test tools from npm, pinned here (installed by the $(NPM_STAMP) rule below).
 NPM_CACHE := .cache/npm
 AXE_CORE_VERSION := 4.11.0
@@ -16,7 +18,7 @@ NPM_STAMP := $(NPM_CACHE)/node_modules/.installed-axe-$(AXE_CORE_VERSION)-html-m
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live unit-pyodide bench-live live-runtime test-pages serve-student pdf \
+	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live live-runtime test-pages serve-student pdf \
 	pdf-student test-pdf
 
 $(STAMP): pyproject.toml constraints.txt
@@ -140,9 +142,20 @@ test-live: book unit-pyodide
 
 # Every page again: in the dark colour theme (axe-core and screenshots; `make test` checks the
 # light one) and at phone size (390 x 844). `.ci/run` runs it.
-test-pages: browser
+test-pages: book $(NPM_STAMP)
 	BOOK_THEMES=dark BOOK_PHONE=1 $(BIN)/python -m pytest tests/browser/test_browser.py \
 		-k "test_page or test_phone_layout"
+
+# The same answers on other CPUs: the unit tests and strict nbval again, once with numpy's SIMD
+# dispatch cut to the x86-64 baseline (X86_V2: what an older or smaller CPU runs) and once with
+# another OpenBLAS kernel. With the Pyodide run in `make test-live`, every stored output, glued
+# value and test has then met three other floating-point kernels. `.ci/run` runs it.
+PORTABLE := "NPY_DISABLE_CPU_FEATURES=X86_V3,X86_V4,AVX512_ICL,AVX512_SPR" "OPENBLAS_CORETYPE=Prescott"
+test-portable: $(STAMP) live-runtime
+	@for setting in $(PORTABLE); do \
+		echo "== make unit nbval with $$setting"; \
+		env $$setting $(MAKE) --no-print-directory unit nbval || exit 1; \
+	done
 
 unit-pyodide: $(STAMP)
 ifeq ($(shell command -v node),)

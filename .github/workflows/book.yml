@@ -1,6 +1,8 @@
-# Publishes the course on GitHub Pages: every push to main runs the checks and deploys the
-# HTML book (with its live figures and JupyterLite); run it by hand with "student edition"
-# ticked to publish the student edition under /student/ as well.
+# Publishes the course on GitHub Pages. Every push to main runs the checks and deploys the
+# STUDENT edition (no solution in its pages, notebooks or JupyterLite). The instructor edition,
+# with every solution, is deployed only when the workflow is run by hand with "edition:
+# instructor" chosen. A Pages site is public: read README "Publishing" first (a private
+# repository also keeps the instructor edition as an artifact only its collaborators can get).
 name: book
 
 on:
@@ -8,10 +10,11 @@ on:
     branches: [main]
   workflow_dispatch:
     inputs:
-      student:
-        description: "Also publish the student edition (no solutions) under /student/"
-        type: boolean
-        default: false
+      edition:
+        description: "Which edition to publish. instructor = every solution, on a public site"
+        type: choice
+        options: [student, instructor]
+        default: student
 
 permissions:
   contents: read
@@ -24,31 +27,48 @@ jobs:
   build:
     runs-on: ubuntu-24.04
     timeout-minutes: 90
+    env:
+      # The runner image ships Google Chrome and its matching ChromeDriver; the tests and
+      # the PDF printer take them from here (Debian's chromium is the default elsewhere).
+      CHROMIUM: /usr/bin/google-chrome
+      EDITION: ${{ github.event_name == 'workflow_dispatch' && inputs.edition || 'student' }}
     steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-python@v5
+      - uses: actions/checkout@v7
+      - uses: actions/setup-python@v7
         with:
           python-version: "3.11"
-      - uses: actions/setup-node@v4
+          cache: pip
+          cache-dependency-path: requirements.lock
+      - uses: actions/setup-node@v7
         with:
-          node-version: "20"
-      - name: Cache the verified in-browser runtime
-        uses: actions/cache@v4
+          node-version: "24"
+      - name: Cache the verified in-browser runtime and the npm tools
+        uses: actions/cache@v6
         with:
-          path: .cache/live
-          key: live-${{ hashFiles('book/_ext/live/pins.toml') }}
-      - name: Browser for the page tests
-        run: sudo apt-get update && sudo apt-get install -y chromium chromium-driver
+          path: .cache
+          key: cache-${{ hashFiles('book/_ext/live/pins.toml', 'tools/npm/package-lock.json') }}
+      - name: ChromeDriver from the runner image
+        run: echo "CHROMEDRIVER=$CHROMEWEBDRIVER/chromedriver" >> "$GITHUB_ENV"
       - name: Checks (the same as CI)
         run: make test && make test-live
       - name: Student edition
-        if: ${{ github.event_name == 'workflow_dispatch' && inputs.student }}
+        if: ${{ env.EDITION == 'student' }}
         run: |
           make book-student
-          cp -r _build/student/html _build/html/student
-      - uses: actions/upload-pages-artifact@v3
+          echo "SITE=_build/student/html" >> "$GITHUB_ENV"
+      - name: Instructor edition (chosen by hand)
+        if: ${{ env.EDITION == 'instructor' }}
+        run: echo "SITE=_build/html" >> "$GITHUB_ENV"
+      - name: Instructor edition as an artifact (private repositories only)
+        if: ${{ github.event.repository.private }}
+        uses: actions/upload-artifact@v7
         with:
+          name: instructor-edition
           path: _build/html
+          retention-days: 30
+      - uses: actions/upload-pages-artifact@v5
+        with:
+          path: ${{ env.SITE }}
 
   deploy:
     needs: build
@@ -61,4 +81,4 @@ jobs:
       url: ${{ steps.deployment.outputs.page_url }}
     steps:
       - id: deployment
-        uses: actions/deploy-pages@v4
+        uses: actions/deploy-pages@v5

@@ -18,6 +18,7 @@ import argparse
 import base64
 import datetime
 import http.server
+import os
 import re
 import shutil
 import sys
@@ -25,8 +26,8 @@ import threading
 from functools import partial
 from pathlib import Path
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMEDRIVER = "/usr/bin/chromedriver"
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
 
 WAIT_UNTIL_RENDERED = """
 const done = arguments[arguments.length - 1];
