@@ -7,7 +7,7 @@ As a Sphinx extension it completes sphinx-exercise's ``hide_solutions`` in two w
   directive and leaves the cells and an end marker the HTML writer fails on: upstream
   issue executablebooks/sphinx-exercise#89 ("Gated directives crash the build when the
   start directive is suppressed"), open and unfixed in every release up to the 1.2.1
-  pinned here (constraints.txt); drop this part once a release fixes it.
+  pinned here (requirements.lock); drop this part once a release fixes it.
 * The labels of what was removed are forgotten. docutils keeps every target a document
   ever noted, so Sphinx would still list a figure or equation from inside a removed
   solution, with its caption, in ``objects.inv`` (e.g. ``fig-ex-e13-4-4-shallow``).

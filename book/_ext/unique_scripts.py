@@ -8,7 +8,7 @@ SyntaxError on every page.
 Upstream: sphinx-doc/sphinx#13402 ("Ensure inline <script/> tags are written exactly
 once"), fixed in Sphinx 8.2.2 (released 2025-03-02). Jupyter Book 1.x cannot use it: it
 requires ``sphinx~=7.0`` (and myst-parser 3 ``sphinx<8``), so the book runs Sphinx 7.4.7
-(constraints.txt). Delete this extension, and its line in _config.yml, once the book builds
+(requirements.lock). Delete this extension, and its line in _config.yml, once the book builds
 with Sphinx >= 8.2.2.
 """
 
