@@ -1,7 +1,9 @@
 // Build matplotlib's font cache under Pyodide once, at build time, so that the reader's
 // browser does not spend seconds building it on every cold start.
 //   node book/_ext/live/fontcache.mjs RUNTIME_DIR OUT_JSON
-// Prints the cache's file name (fontlist.json) on stdout.
+// The same bytes on every run: matplotlib lists the fonts in the order of a set of paths (it
+// changes with Python's hash seed), so the lists are sorted before the dump. runtime.py
+// checks the result against the sha256 pinned in pins.toml.
 import { createRequire } from "node:module";
 import path from "node:path";
 import fs from "node:fs";
@@ -13,13 +15,13 @@ const { loadPyodide } = require(path.join(runtime, "pyodide", "pyodide.js"));
 const pyodide = await loadPyodide({ indexURL: path.join(runtime, "pyodide") + "/" });
 await pyodide.loadPackage(manifest.packages.filter((p) => p !== "ipython"),
   { messageCallback: () => {} });
-const [name, text] = pyodide.runPython(`
+const text = pyodide.runPython(`
 import os
 os.environ["MPLBACKEND"] = "Agg"
 import matplotlib.font_manager as fm
-name = "fontlist.json"  # where Pyodide's matplotlib looks for it (beside the package)
-fm.json_dump(fm.fontManager, "/tmp/" + name)
-(name, open("/tmp/" + name).read())
-`).toJs();
+for fonts in (fm.fontManager.afmlist, fm.fontManager.ttflist):
+    fonts.sort(key=lambda f: (f.fname, f.name, f.style, f.variant, str(f.weight), f.stretch))
+fm.json_dump(fm.fontManager, "/tmp/fontlist.json")
+open("/tmp/fontlist.json").read()
+`);
 fs.writeFileSync(process.argv[3], text);
-console.log(name);
