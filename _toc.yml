@@ -22,3 +22,4 @@ parts:
     chapters:
       - file: book/api
       - file: book/execution_status
+      - file: book/notices

@@ -1,7 +1,8 @@
-"""Every shipped byte pinned by hash: the cache's repairs, the font cache, the locks.
+"""Every shipped byte pinned by hash: the cache's repairs, the font cache, the locks, the notices.
 
 The runtime tests work in a temporary cache (``runtime.CACHE`` monkeypatched) with pins made
-for them, so they never touch the real .cache.
+for them, so they never touch the real .cache; the notices test of the real runtime reads the
+verified cache that `make book` fills and is skipped without it.
 """
 
 import hashlib
@@ -10,6 +11,7 @@ import re
 import subprocess
 import sys
 import tomllib
+import zipfile
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -18,7 +20,7 @@ import pytest
 pytest.importorskip("sphinx")  # build-time code and the build's own environment (not Pyodide)
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
 
-from live import runtime  # noqa: E402
+from live import notices, runtime  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 LOCK = ROOT / "requirements.lock"
@@ -222,3 +224,66 @@ def test_the_npm_lockfile_pins_every_tool_with_its_integrity():
         assert lock["packages"][f"node_modules/{name}"]["version"] == version
     entries = {k: v for k, v in lock["packages"].items() if k}
     assert not [k for k, v in entries.items() if not v.get("integrity", "").startswith("sha512-")]
+
+
+# --- THIRD-PARTY-NOTICES -----------------------------------------------------------------------
+
+def _wheel(path: Path, files: dict[str, str]) -> Path:
+    with zipfile.ZipFile(path, "w") as z:
+        for name, text in files.items():
+            z.writestr(name, text)
+    return path
+
+
+def test_a_shipped_wheel_without_a_licence_stops_the_notices(tmp_path):
+    (tmp_path / "pyodide").mkdir()
+    (tmp_path / "wheels").mkdir()
+    _wheel(tmp_path / "wheels" / "quiet-1.0-py3-none-any.whl",
+           {"quiet-1.0.dist-info/METADATA": "Metadata-Version: 2.1\nName: quiet\nVersion: 1.0\n"})
+    with pytest.raises(notices.MissingNotice, match="quiet-1.0-py3-none-any.whl"):
+        notices.write_notices(tmp_path)
+
+
+def test_a_wheels_own_licence_text_is_copied_into_the_notices(tmp_path):
+    (tmp_path / "pyodide").mkdir()
+    (tmp_path / "wheels").mkdir()
+    _wheel(tmp_path / "wheels" / "loud-2.0-py3-none-any.whl", {
+        "loud-2.0.dist-info/METADATA": ("Metadata-Version: 2.4\nName: loud\nVersion: 2.0\n"
+                                        "License-Expression: MIT\nLicense-File: LICENSE\n"),
+        "loud-2.0.dist-info/licenses/LICENSE": "Copyright (c) the loud authors. Permission ...",
+    })
+    text = notices.write_notices(tmp_path).read_text()
+    assert "loud 2.0: MIT" in text and "Copyright (c) the loud authors" in text
+
+
+CACHE = runtime.CACHE
+needs_cache = pytest.mark.skipif(not (CACHE / "core" / "pyodide-lock.json").exists(),
+                                 reason="no verified cache: run `make book`")
+
+
+@needs_cache
+def test_the_notices_name_the_licence_of_every_shipped_component(tmp_path):
+    official = runtime.lock()["packages"]
+    shipped = [official[k]["file_name"] for k in runtime._shipped(official)]
+    (tmp_path / "pyodide").mkdir()
+    (tmp_path / "wheels").mkdir()
+    for name in runtime.PINS["pyodide"]["files"]:
+        (tmp_path / "pyodide" / name).symlink_to(CACHE / "core" / name)
+    for name in shipped:
+        (tmp_path / "pyodide" / name).symlink_to(CACHE / "packages" / name)
+    wheels = [w for section in ("book", "lite") for w, _ in runtime.PINS[section]["wheels"]]
+    for name in wheels:
+        (tmp_path / "wheels" / name).symlink_to(CACHE / "wheels" / name)
+    text = notices.write_notices(tmp_path).read_text()
+    for licence_text in ("Mozilla Public License Version 2.0",  # Pyodide
+                         "PYTHON SOFTWARE FOUNDATION LICENSE VERSION 2",  # CPython
+                         "Copyright (c) 2011-2014, The OpenBLAS Project",
+                         "OpenSSL License", "Original SSLeay License",
+                         "Emscripten authors"):
+        assert licence_text in text
+    assert "https://github.com/pyodide/pyodide/tree/0.27.7" in text  # MPL-2.0 section 3.2
+    for name in shipped + wheels:
+        assert name in text, f"{name} is shipped but not in the notices"
+    for wheel in ("numpy-2.0.2.dist-info/LICENSE.txt", "scipy-1.14.1.dist-info/LICENSE.txt",
+                  "matplotlib-3.8.4.dist-info/licenses/LICENSE/LICENSE"):
+        assert f"---- {wheel} (in the wheel) ----" in text

@@ -7,7 +7,8 @@
   one. The button is ``hidden`` until the script runs, so a page read without
   JavaScript shows the static figure and no dead control.
 * It copies the verified runtime (``runtime.py``: Pyodide, the closure of the
-  packages the explorers import, rocketlib's wheel) into ``_static/live/``.
+  packages the explorers import, rocketlib's wheel) into ``_static/live/``, with the
+  licence texts of all of it in ``_static/live/THIRD-PARTY-NOTICES`` (``notices.py``).
 * Nothing of the runtime is requested before a click: pages only carry the small
   ``live.js`` and ``live.css``.
 * On every notebook page it puts a ``data-live-notebook`` link that opens the page's
@@ -33,7 +34,7 @@ from pathlib import Path
 from docutils import nodes
 from sphinx.util import logging
 
-from . import lite, notebooks, runtime
+from . import lite, notebooks, notices, runtime
 
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
@@ -157,6 +158,7 @@ def _finish(app, exception):
     manifest = runtime.assemble(dest)
     for name in ASSETS:
         shutil.copy2(HERE / name, dest / name)
+    notices.write_notices(dest)
     logger.info(f"live book: Pyodide {manifest['pyodide']}, {len(manifest['packages'])} packages, "
                 f"{manifest['bytes'] / 1e6:.1f} MB in {dest}, live parts on "
                 f"{len(app.live_pages)} page(s)")
