@@ -8,7 +8,7 @@ text; no widget placeholder or widget text repr shows, and each interactive figu
 shows an image; every link into the book resolves, down to its #fragment. Print media hides
 the navigation. Full-page screenshots, light and dark, go to _build/screenshots/.
 
-Accessibility: axe-core (pinned in the Makefile, loaded from .cache/npm, never a CDN) finds
+Accessibility: axe-core (locked in tools/npm, loaded from .cache/npm, never a CDN) finds
 no serious or critical violation on any page, light (make test) or dark (make test-pages). On
 a phone (390 x 844; make test-pages) no page
 is wider than the screen, a display equation wider than the column scrolls in its own box
