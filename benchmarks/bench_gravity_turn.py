@@ -20,8 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from gravity_turn_reference import reference_gravity_turn  # noqa: E402
 
-from rocketlib import Stage, simulate_ascent, simulate_gravity_turn  # noqa: E402
-from rocketlib import trajectory as _trajectory  # noqa: E402
+from rocketlib import Stage, _flight, simulate_ascent, simulate_gravity_turn  # noqa: E402
 from rocketlib.examples import EXAMPLE_13_3  # noqa: E402
 
 EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
@@ -51,8 +50,9 @@ def medians_ms():
 def rate_calls(integrator):
     """Right-hand-side evaluations in one run, counted by wrapping the rate methods."""
     count = [0]
-    methods = [(_trajectory._Phase, "vertical_rates"), (_trajectory._Phase, "turn_rates"),
-               (_trajectory._Vehicle, "chapter_rates")]
+    # Both integrators evaluate the rates of a phase: the chapter's one right-hand side
+    # (_flight.chapter_rates) calls one of these two on every evaluation.
+    methods = [(_flight.Phase, "vertical_rates"), (_flight.Phase, "turn_rates")]
     originals = [getattr(cls, name) for cls, name in methods]
 
     def counted(function):

@@ -14,6 +14,7 @@ Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets
 """
 
 from rocketlib._validation import InfeasibleDesignError
+from rocketlib.ascent import AscentResult, AscentStage, pitchover_angle_for_ascent, simulate_ascent
 from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
@@ -37,6 +38,7 @@ from rocketlib.performance import (
     sounding_rocket,
     staged_sounding_rocket,
 )
+from rocketlib.sizing import OrbitSizingResult, OrbitSizingStep, size_for_orbit
 from rocketlib.staging import (
     BurnoutSpeedRange,
     OptimalStagingResult,
@@ -63,19 +65,12 @@ from rocketlib.thrust import (
     thrust,
 )
 from rocketlib.trajectory import (
-    AscentResult,
-    AscentStage,
     GravityTurnResult,
-    OrbitSizingResult,
-    OrbitSizingStep,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
-    pitchover_angle_for_ascent,
-    simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
 )
 
 # Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises

@@ -8,8 +8,9 @@ import pytest
 import rocketlib
 
 PACKAGE = Path(rocketlib.__file__).parent
-PHYSICS = ("_validation", "atmosphere", "constants", "integrators", "lagrange", "orbits",
-           "performance", "staging", "tables", "thrust", "trajectory")
+PHYSICS = ("_flight", "_validation", "ascent", "atmosphere", "constants", "integrators",
+           "lagrange", "orbits", "performance", "sizing", "staging", "tables", "thrust",
+           "trajectory")
 NOT_FROM_PHYSICS = ("rocketlib.book", "rocketlib.examples", "rocketlib.exercises",
                     "rocketlib.figures", "rocketlib.widgets")
 

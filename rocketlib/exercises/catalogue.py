@@ -11,6 +11,7 @@ import math
 
 from scipy.optimize import brentq
 
+from rocketlib.ascent import pitchover_angle_for_ascent, simulate_ascent
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
     EXAMPLE_13_3,
@@ -32,6 +33,7 @@ from rocketlib.performance import (
     round_trip_vehicle,
     staged_sounding_rocket,
 )
+from rocketlib.sizing import size_for_orbit
 from rocketlib.staging import (
     Stage,
     burnout_velocity_limit,
@@ -45,10 +47,7 @@ from rocketlib.trajectory import (
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
-    pitchover_angle_for_ascent,
-    simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
 )
 
 # Example 13.3's vehicle (the gravity-turn explorer of Fig. 13.3 starts with it).
