@@ -66,6 +66,7 @@ from rocketlib.thrust import (
 )
 from rocketlib.trajectory import (
     GravityTurnResult,
+    TrajectoryResult,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
@@ -113,6 +114,7 @@ __all__ = [
     "SoundingStage",
     "Stage",
     "StagedSoundingResult",
+    "TrajectoryResult",
     "burn_time",
     "burnout_speed_range",
     "burnout_velocity_limit",

@@ -27,9 +27,11 @@ import numpy as np
 from scipy.optimize import brentq
 
 from rocketlib._validation import InfeasibleDesignError
-from rocketlib.atmosphere import density
+from rocketlib.atmosphere import density, mach_number
 from rocketlib.constants import G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import DenseSolution, dop853
+
+_DEG = math.pi / 180
 
 N_SAMPLES = 400
 """Evenly spaced output times of a flown trajectory (the phase ends are added to them)."""
@@ -49,7 +51,7 @@ def gravity(h):
 
 def dynamic_pressure(v, h):
     """q = rho v^2 / 2 [Pa] in the exponential atmosphere, for floats or arrays v [m/s], h [m]."""
-    return 0.5 * density(h) * v**2
+    return 0.5 * density(h) * (v * v)
 
 
 def drag_factor(diameter, drag_coefficient):
@@ -280,3 +282,32 @@ def max_q_point(flight, phases, t, v, h):
     y = seg.solution(tq)
     vq, hq = (y[0], y[1]) if seg.vertical else (y[0], y[3])
     return q, (tq, vq, hq)
+
+
+def trajectory_fields(t, states, q, max_q_point, end, *, pitchover_time, impact_time,
+                      geopotential=False):
+    """The fields of a :class:`rocketlib.TrajectoryResult`, from a flight's samples.
+
+    ``states`` holds the rows (v, gamma, x, h, ...) at the times ``t`` (gamma in rad) and
+    ``q`` the dynamic pressure there; ``max_q_point`` is (t, v, h) at the peak of q and
+    ``end`` is (t, state in the turning layout) where the flight ended, at the last
+    burnout or on the ground. ``geopotential`` is passed on to the Mach numbers
+    (:func:`rocketlib.speed_of_sound`).
+    """
+    v, gamma, x, h = states[0], states[1], states[2], states[3]
+    tq, vq, hq = (float(value) for value in max_q_point)
+    # One call for the samples and the max-q point: the standard atmosphere is costly.
+    mach = mach_number(np.append(v, vq), np.append(h, hq), geopotential=geopotential)
+    t_end, y_end = end
+    return {
+        "t": t, "speed": v, "gamma_deg": gamma / _DEG, "downrange": x, "altitude": h,
+        "dynamic_pressure": q, "mach": mach[:-1],
+        "burnout_time": float(t_end), "burnout_speed": float(y_end[0]),
+        "burnout_gamma_deg": float(y_end[1] / _DEG), "burnout_altitude": float(y_end[3]),
+        "burnout_downrange": float(y_end[2]), "drag_loss": float(y_end[4]),
+        "gravity_loss": float(y_end[5]),
+        "max_q": float(dynamic_pressure(vq, hq)), "max_q_time": tq, "max_q_speed": vq,
+        "max_q_altitude": hq, "max_q_mach": float(mach[-1]),
+        "pitchover_time": pitchover_time, "impacted": impact_time is not None,
+        "impact_time": impact_time,
+    }

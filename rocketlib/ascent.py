@@ -28,17 +28,15 @@ from scipy.optimize import brentq
 from rocketlib import _flight
 from rocketlib._validation import (
     InfeasibleDesignError,
-    frozen_array,
     require_in_interval,
     require_positive,
     require_real,
 )
-from rocketlib.atmosphere import mach_number
 from rocketlib.constants import G0, R_EARTH
 from rocketlib.orbits import MU_EARTH, OMEGA_EARTH
 from rocketlib.staging import Stage
 from rocketlib.thrust import exhaust_velocity
-from rocketlib.trajectory import dynamic_pressure
+from rocketlib.trajectory import TrajectoryResult
 
 _DEG = math.pi / 180
 
@@ -72,29 +70,18 @@ class AscentStage:
 
 
 @dataclass(frozen=True, eq=False)
-class AscentResult:
+class AscentResult(TrajectoryResult):
     """A staged vehicle flown along a gravity turn (:func:`simulate_ascent`). SI, degrees.
 
-    Speeds and flight-path angles are relative to the earth (and its air); with a
-    launch latitude they are those of the rotating frame, and the ``*_inertial_*``
-    values give the speed in space.
+    A :class:`~rocketlib.TrajectoryResult` whose burnout is the last stage's, with the
+    stages and the comparison with orbit added. Speeds and flight-path angles are
+    relative to the earth (and its air); with a launch latitude they are those of the
+    rotating frame, and the ``*_inertial_*`` values give the speed in space.
 
     Attributes
     ----------
-    t, speed, gamma_deg, downrange, altitude, dynamic_pressure, mach : numpy.ndarray
-        The whole flight, read-only, as in :class:`GravityTurnResult`.
-    burnout_time, burnout_speed, burnout_gamma_deg, burnout_altitude, burnout_downrange : float
-        The state at the last burnout (or at impact) [s, m/s, deg, m, m].
-    drag_loss, gravity_loss : float
-        The losses of Eq. (13.27) over the whole flight [m/s].
-    max_q, max_q_time, max_q_speed, max_q_altitude, max_q_mach : float
-        The maximum dynamic pressure [Pa] and where it occurs.
-    pitchover_time : float
-        When the pitchover altitude was reached [s].
-    impacted : bool
-        True if the vehicle fell back to the ground before the last burnout.
-    impact_time : float or None
-        When, else None.
+    t, speed, gamma_deg, ..., impact_time
+        Those of :class:`~rocketlib.TrajectoryResult`, over the whole flight.
     stages : tuple of AscentStage
         Per stage flown, in firing order.
     separation_times : tuple of float
@@ -117,30 +104,8 @@ class AscentResult:
         burnout means the vehicle is in orbit; < 0 says by how much it is short.
     """
 
-    t: np.ndarray
-    speed: np.ndarray
-    gamma_deg: np.ndarray
-    downrange: np.ndarray
-    altitude: np.ndarray
-    dynamic_pressure: np.ndarray
-    mach: np.ndarray
-    burnout_time: float
-    burnout_speed: float
-    burnout_gamma_deg: float
-    burnout_altitude: float
-    burnout_downrange: float
-    drag_loss: float
-    gravity_loss: float
-    max_q: float
-    max_q_time: float
-    max_q_speed: float
-    max_q_altitude: float
-    max_q_mach: float
-    pitchover_time: float
-    impacted: bool
-    impact_time: float | None
-    stages: tuple
-    separation_times: tuple
+    stages: tuple[AscentStage, ...]
+    separation_times: tuple[float, ...]
     ideal_delta_v: float
     launch_latitude_deg: float | None
     rotation_gain: float
@@ -335,10 +300,10 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
         flight.phase_ends[burn_phase[i]][0] for i in flown]
     marks = [x for x in marks if 0 < x < t_end]
     times = np.union1d(np.linspace(0.0, t_end, _flight.N_SAMPLES), marks)
-    v, gamma, x, h, drag_loss, grav_loss = _flight.sample(flight, times)[:6]
+    states = _flight.sample(flight, times)
     if flight.impact_time is not None:
-        h[-1] = 0.0
-    q, (tq, vq, hq) = _flight.max_q_point(flight, phases, times, v, h)
+        states[3, -1] = 0.0
+    q, max_q_point = _flight.max_q_point(flight, phases, times, states[0], states[3])
 
     per_stage, before = [], (0.0, 0.0)
     for i in flown:
@@ -357,18 +322,10 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     v_inertial = math.hypot(v_east, v_up)
     gain = v_inertial - v_bo + (y_end[6] if omega else 0.0)
     v_circ = math.sqrt(MU_EARTH / r_bo)
-    mach = mach_number(np.append(v, vq), np.append(h, hq))
-    arrays = {name: frozen_array(a) for name, a in (
-        ("t", times), ("speed", v), ("gamma_deg", gamma / _DEG), ("downrange", x),
-        ("altitude", h), ("dynamic_pressure", q), ("mach", mach[:-1]))}
     return AscentResult(
-        **arrays,
-        burnout_time=t_end, burnout_speed=v_bo, burnout_gamma_deg=gamma_bo / _DEG,
-        burnout_altitude=h_bo, burnout_downrange=y_end[2], drag_loss=y_end[4],
-        gravity_loss=y_end[5], max_q=dynamic_pressure(vq, hq), max_q_time=float(tq),
-        max_q_speed=float(vq), max_q_altitude=float(hq), max_q_mach=float(mach[-1]),
-        pitchover_time=t_pitch, impacted=flight.impact_time is not None,
-        impact_time=flight.impact_time, stages=tuple(per_stage),
+        **_flight.trajectory_fields(times, states, q, max_q_point, flight.phase_ends[-1],
+                                    pitchover_time=t_pitch, impact_time=flight.impact_time),
+        stages=tuple(per_stage),
         separation_times=tuple(s.burnout_time for s in per_stage[:-1]),
         ideal_delta_v=math.fsum(s.ideal_delta_v for s in per_stage),
         launch_latitude_deg=launch_latitude_deg, rotation_gain=gain,

@@ -53,7 +53,6 @@ from rocketlib._validation import (
     require_positive,
     require_real,
 )
-from rocketlib.atmosphere import mach_number
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.integrators import rkf45
 
@@ -109,7 +108,7 @@ def dynamic_pressure(speed, altitude):
     >>> round(dynamic_pressure(302.0, 9424.0))
     15901
     """
-    q = _flight.dynamic_pressure(np.asarray(real_values("speed", speed)), altitude)
+    q = _flight.dynamic_pressure(real_values("speed", speed), altitude)
     return float(q) if np.ndim(q) == 0 else q
 
 
@@ -149,25 +148,27 @@ def flight_path_angle_rate(speed, *, gamma_deg, altitude):
 
 
 @dataclass(frozen=True, eq=False)
-class GravityTurnResult:
-    """A simulated gravity-turn ascent (Example 13.3). SI units, angles in degrees.
+class TrajectoryResult:
+    """A flown trajectory: Eqs. (13.6)-(13.8) integrated to the end of the last burn.
 
-    Like the other results, it is frozen with read-only arrays, and two results
-    compare equal only when they are the same object.
+    What every flight of rocketlib gives, the gravity turn (:class:`GravityTurnResult`)
+    and the staged ascent (:class:`AscentResult`) alike. SI units, angles in degrees.
+    Like the other results it is frozen with read-only arrays, and two results compare
+    equal only when they are the same object.
 
     Attributes
     ----------
     t, speed, gamma_deg, downrange, altitude : numpy.ndarray
         Time [s], speed v [m/s], flight-path angle [deg], downrange distance x
-        [m] and altitude h [m] along the ascent.
+        [m] and altitude h [m] along the flight.
     dynamic_pressure : numpy.ndarray
         q = rho v^2 / 2 [Pa] at those points.
     mach : numpy.ndarray
         Mach number [-] at those points (standard-atmosphere speed of sound).
     burnout_time, burnout_speed, burnout_gamma_deg, burnout_altitude, burnout_downrange : float
-        The state at burnout [s, m/s, deg, m, m] (at impact, if ``impacted``).
+        The state at the (last) burnout [s, m/s, deg, m, m] (at impact, if ``impacted``).
     drag_loss, gravity_loss : float
-        The speed losses of Eq. (13.27) up to burnout (or impact) [m/s].
+        The speed losses of Eq. (13.27) up to that point [m/s].
     max_q, max_q_time, max_q_speed, max_q_altitude, max_q_mach : float
         The maximum dynamic pressure [Pa] and the time [s], speed [m/s],
         altitude [m] and Mach number [-] at which it occurs.
@@ -179,8 +180,6 @@ class GravityTurnResult:
         arrays then end at the impact, never below ground.
     impact_time : float or None
         The time of that impact [s], else None.
-    integrator : str
-        ``"adaptive"`` or ``"rkf45"``.
     """
 
     t: np.ndarray
@@ -205,12 +204,26 @@ class GravityTurnResult:
     pitchover_time: float
     impacted: bool
     impact_time: float | None
-    integrator: str
 
     def __post_init__(self):
         for name in ("t", "speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure",
                      "mach"):
             object.__setattr__(self, name, frozen_array(getattr(self, name)))
+
+
+@dataclass(frozen=True, eq=False)
+class GravityTurnResult(TrajectoryResult):
+    """A simulated gravity-turn ascent (Example 13.3): a :class:`TrajectoryResult` and more.
+
+    Attributes
+    ----------
+    t, speed, gamma_deg, ..., impact_time
+        Those of :class:`TrajectoryResult`; the burnout is the one burnout.
+    integrator : str
+        ``"adaptive"`` or ``"rkf45"``.
+    """
+
+    integrator: str
 
     def in_chapter_units(self):
         """The twelve quantities of the chapter's printed output, in its order and units.
@@ -284,38 +297,6 @@ def _gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitch
     return _GravityTurn(burn, pitchover_altitude, pitchover_angle_deg * _DEG)
 
 
-def _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch, impact, name):
-    """Assemble a GravityTurnResult from sampled arrays (gamma in rad, q in Pa)."""
-    tq, vq, hq = (float(value) for value in max_q_point)
-    # One call for the samples and the max-q point: the standard atmosphere is costly.
-    mach = mach_number(np.append(v, vq), np.append(h, hq), geopotential=name == "rkf45")
-    return GravityTurnResult(
-        t=t,
-        speed=v,
-        gamma_deg=gamma / _DEG,
-        downrange=x,
-        altitude=h,
-        dynamic_pressure=q,
-        mach=mach[:-1],
-        burnout_time=float(t[-1]),
-        burnout_speed=float(v[-1]),
-        burnout_gamma_deg=float(gamma[-1] / _DEG),
-        burnout_altitude=float(h[-1]),
-        burnout_downrange=float(x[-1]),
-        drag_loss=float(drag_loss[-1]),
-        gravity_loss=float(grav_loss[-1]),
-        max_q=dynamic_pressure(vq, hq),
-        max_q_time=tq,
-        max_q_speed=vq,
-        max_q_altitude=hq,
-        max_q_mach=float(mach[-1]),
-        pitchover_time=t_pitch,
-        impacted=impact is not None,
-        impact_time=impact,
-        integrator=name,
-    )
-
-
 def _simulate_rkf45(turn):
     """The chapter's program: one right-hand side with the h <= h_p switch, rkf45."""
     burn = turn.burn
@@ -338,8 +319,10 @@ def _simulate_rkf45(turn):
     k = int(np.argmax(q))
     above = np.flatnonzero(h > turn.pitchover_altitude)
     t_pitch = float(t[above[0]]) if above.size else float(t[-1])
-    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, (t[k], v[k], h[k]),
-                   t_pitch, impact, "rkf45")
+    fields = _flight.trajectory_fields(t, y.T, q, (t[k], v[k], h[k]), (t[-1], y[-1]),
+                                       pitchover_time=t_pitch, impact_time=impact,
+                                       geopotential=True)
+    return GravityTurnResult(**fields, integrator="rkf45")
 
 
 def _simulate_adaptive(turn):
@@ -350,12 +333,13 @@ def _simulate_adaptive(turn):
     t_pitch = flight.pitchover_time if flight.pitchover_time is not None else t_end
     t = np.union1d(np.linspace(0.0, t_end, _flight.N_SAMPLES),
                    [t_pitch] if t_pitch < t_end else [])
-    v, gamma, x, h, drag_loss, grav_loss = _flight.sample(flight, t)
+    states = _flight.sample(flight, t)
     if flight.impact_time is not None:
-        h[-1] = 0.0
-    q, max_q_point = _flight.max_q_point(flight, phases, t, v, h)
-    return _result(t, v, gamma, x, h, drag_loss, grav_loss, q, max_q_point, t_pitch,
-                   flight.impact_time, "adaptive")
+        states[3, -1] = 0.0
+    q, max_q_point = _flight.max_q_point(flight, phases, t, states[0], states[3])
+    fields = _flight.trajectory_fields(t, states, q, max_q_point, flight.phase_ends[-1],
+                                       pitchover_time=t_pitch, impact_time=flight.impact_time)
+    return GravityTurnResult(**fields, integrator="adaptive")
 
 
 def simulate_gravity_turn(
