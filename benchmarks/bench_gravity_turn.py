@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from gravity_turn_reference import reference_gravity_turn  # noqa: E402
 
-from rocketlib import Stage, _flight, simulate_ascent, simulate_gravity_turn  # noqa: E402
+from rocketlib import _flight, simulate_ascent, simulate_gravity_turn  # noqa: E402
 from rocketlib.examples import EXAMPLE_13_3  # noqa: E402
 
 EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
@@ -79,8 +79,7 @@ def max_relative_error(integrator, reference):
 def ascent_ms():
     """Median time of Example 13.3 flown as a one-stage simulate_ascent [ms]."""
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     times = []
     for _ in range(REPEATS):
         start = time.perf_counter()

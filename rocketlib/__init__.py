@@ -29,7 +29,6 @@ from rocketlib.orbits import (
 from rocketlib.performance import (
     RoundTripResult,
     SoundingRocketResult,
-    SoundingStage,
     StagedSoundingResult,
     burn_time,
     delta_v,
@@ -73,6 +72,9 @@ from rocketlib.trajectory import (
     pitchover_angle_for,
     simulate_gravity_turn,
 )
+
+SoundingStage = Stage
+"""The stages of :func:`staged_sounding_rocket` under their former name: the one :class:`Stage`."""
 
 # Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
 # (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).

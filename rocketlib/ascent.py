@@ -34,7 +34,8 @@ from rocketlib._validation import (
 )
 from rocketlib.constants import G0, R_EARTH
 from rocketlib.orbits import MU_EARTH, OMEGA_EARTH
-from rocketlib.staging import Stage
+from rocketlib.staging import checked_coasts, checked_stages
+from rocketlib.tables import fixed
 from rocketlib.thrust import exhaust_velocity
 from rocketlib.trajectory import TrajectoryResult
 
@@ -125,55 +126,22 @@ class AscentResult(TrajectoryResult):
         lines = ["stage burnout: t [s]  h [km]  x [km]  v [km/s]  gamma [deg]",
                  "                 drag loss [km/s]  gravity loss [km/s]"]
 
-        def shown(value, digits):  # rounded, and never "-0.000"
-            return round(value, digits) + 0.0
-
         for i, s in enumerate(self.stages, start=1):
             lines.append(
                 f"{i:5d} {s.burnout_time:14.1f} {s.burnout_altitude / 1e3:7.1f} "
                 f"{s.burnout_downrange / 1e3:7.1f} {s.burnout_speed / 1e3:9.3f} "
-                f"{shown(s.burnout_gamma_deg, 3):12.3f}"
+                f"{fixed(s.burnout_gamma_deg, 3):>12}"
             )
-            lines.append(f"{'':17}{shown(s.drag_loss / 1e3, 3):16.3f} "
-                         f"{shown(s.gravity_loss / 1e3, 3):20.3f}")
+            lines.append(f"{'':17}{fixed(s.drag_loss / 1e3, 3):>16} "
+                         f"{fixed(s.gravity_loss / 1e3, 3):>20}")
+        margin = fixed(self.orbit_speed_margin, 1)
         verdict = ("in orbit" if self.in_orbit else
-                   f"{shown(self.orbit_speed_margin, 1):+.1f} m/s against it")
+                   f"{margin if margin.startswith('-') else '+' + margin} m/s against it")
         lines.append(f"in space {self.burnout_inertial_speed / 1e3:.3f} km/s, circular "
                      f"{self.circular_speed / 1e3:.3f} km/s: {verdict}")
         if self.impacted:
             lines.insert(0, f"Fell back to the ground at t = {self.impact_time:.1f} s.")
         return "\n".join(lines)
-
-
-def _validated_ascent_stages(stages):
-    if isinstance(stages, Stage) or not isinstance(stages, list | tuple) or not stages:
-        raise ValueError(f"stages must be a non-empty sequence of Stage, got {stages!r}")
-    for i, stage in enumerate(stages):
-        if not isinstance(stage, Stage):
-            raise ValueError(f"stages[{i}] must be a Stage, got {stage!r}")
-        if stage.thrust is None:
-            raise ValueError(
-                f"stages[{i}].thrust must be given (> 0 N) to fly the ascent, got None"
-            )
-    return tuple(stages)
-
-
-def _validated_coasts(coast_times, count):
-    if coast_times is None:
-        return (0.0,) * count
-    if isinstance(coast_times, str | bytes) or not isinstance(coast_times, list | tuple
-                                                              | np.ndarray):
-        raise ValueError(f"coast_times must be a sequence of durations [s], got {coast_times!r}")
-    if len(coast_times) != count:
-        raise ValueError(
-            f"coast_times must have {count} entries (one between each pair of consecutive "
-            f"stages), got {len(coast_times)}: {coast_times!r}"
-        )
-    coasts = tuple(require_real(f"coast_times[{i}]", t) for i, t in enumerate(coast_times))
-    for i, t in enumerate(coasts):
-        if t < 0:
-            raise ValueError(f"coast_times[{i}] must be >= 0, got {t}")
-    return coasts
 
 
 def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
@@ -247,7 +215,7 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     >>> len(r.stages), r.burnout_time > r.separation_times[0]
     (2, True)
     """
-    stages = _validated_ascent_stages(stages)
+    stages = checked_stages(stages, flown=True)
     payload_mass = require_real("payload_mass", payload_mass)
     if payload_mass < 0:
         raise ValueError(f"payload_mass must be >= 0, got {payload_mass}")
@@ -259,7 +227,7 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     pitchover_angle_deg = require_in_interval(
         "pitchover_angle_deg", pitchover_angle_deg, 0, 90, closed_high=True
     )
-    coasts = _validated_coasts(coast_times, len(stages) - 1)
+    coasts = checked_coasts(coast_times, len(stages) - 1)
     if launch_latitude_deg is None:
         omega = 0.0
     else:
@@ -269,12 +237,13 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
         omega = OMEGA_EARTH * math.cos(launch_latitude_deg * _DEG)
 
     drag_factor = _flight.drag_factor(diameter, drag_coefficient)
-    m0 = payload_mass + math.fsum(s.propellant_mass + s.empty_mass for s in stages)
-    if stages[0].thrust <= m0 * G0:
+    m0 = payload_mass + math.fsum(s.loaded_mass for s in stages)
+    liftoff_thrust = stages[0].engine()[0]
+    if liftoff_thrust <= m0 * G0:
         raise ValueError(
             f"stages[0].thrust must exceed the liftoff weight m0*g0 = {m0 * G0:.6g} N "
-            f"(thrust-to-weight > 1), got {stages[0].thrust} N (thrust-to-weight "
-            f"{stages[0].thrust / (m0 * G0):.4g})"
+            f"(thrust-to-weight > 1), got {liftoff_thrust} N (thrust-to-weight "
+            f"{liftoff_thrust / (m0 * G0):.4g})"
         )
     phases, burn_phase, ideal = [], [], []
     t, m = 0.0, m0
@@ -284,10 +253,10 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
                                         thrust=0.0, mdot=0.0, drag_factor=drag_factor,
                                         omega=omega))
             t += coasts[i - 1]
-        mdot = stage.thrust / (stage.isp * G0)
+        thrust, mdot = stage.engine()
         t_bo = t + stage.propellant_mass / mdot
         burn_phase.append(len(phases))
-        phases.append(_flight.Phase(t_start=t, t_end=t_bo, m_start=m, thrust=stage.thrust,
+        phases.append(_flight.Phase(t_start=t, t_end=t_bo, m_start=m, thrust=thrust,
                                     mdot=mdot, drag_factor=drag_factor, omega=omega))
         ideal.append(exhaust_velocity(stage.isp) * math.log(m / (m - stage.propellant_mass)))
         t, m = t_bo, m - stage.propellant_mass - stage.empty_mass

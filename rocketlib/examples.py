@@ -29,7 +29,6 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from rocketlib.constants import G0
-from rocketlib.performance import SoundingStage
 from rocketlib.staging import Stage
 
 __all__ = [
@@ -163,6 +162,21 @@ class SingleStageRocket:
     def sounding_rocket_inputs(self) -> dict:
         """Keyword arguments of :func:`rocketlib.sounding_rocket`: m0, mf, mdot, isp."""
         return {"m0": self.m0, "mf": self.mf, "mdot": self.mdot, "isp": self.isp}
+
+    def as_stage(self) -> Stage:
+        """The rocket as one :class:`rocketlib.Stage`, for :func:`rocketlib.simulate_ascent`.
+
+        Its propellant is m0 (1 - 1/n), its empty mass the burnout mass m0/n, with the
+        rocket's Isp and thrust; flown with no payload it is the rocket itself.
+
+        Examples
+        --------
+        >>> s = EXAMPLE_13_3.as_stage()
+        >>> round(s.propellant_mass), round(s.empty_mass), s.thrust
+        (58286, 9714, 933913.0)
+        """
+        return Stage(propellant_mass=self.m0 * (1 - 1 / self.mass_ratio), empty_mass=self.mf,
+                     isp=self.isp, thrust=self.thrust)
 
 
 @dataclass(frozen=True)
@@ -576,8 +590,8 @@ class StagedSoundingData:
 
     Attributes
     ----------
-    stages : tuple of SoundingStage
-        The stages in firing order, stage 1 first.
+    stages : tuple of Stage
+        The stages in firing order, stage 1 first, each given by its mass flow.
     payload_mass : float
         Payload above the last stage [kg].
     coast_times : tuple of float
@@ -586,7 +600,7 @@ class StagedSoundingData:
         The chapter's printed answers, the unit in each key.
     """
 
-    stages: tuple[SoundingStage, ...]
+    stages: tuple[Stage, ...]
     payload_mass: float
     coast_times: tuple[float, ...]
     printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
@@ -600,8 +614,8 @@ class StagedSoundingData:
 
 PROBLEM_13_1 = StagedSoundingData(
     stages=(
-        SoundingStage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
-        SoundingStage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
+        Stage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0),
+        Stage(propellant_mass=100.0, empty_mass=50.0, isp=240.0, mdot=5.0),
     ),
     payload_mass=100.0,
     coast_times=(3.0,),

@@ -26,7 +26,6 @@ SI units throughout (kg, m, s, m/s, kg/s); specific impulse in s.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +44,7 @@ from rocketlib._validation import (
     scalar_or_array,
 )
 from rocketlib.constants import G0
+from rocketlib.staging import checked_coasts, checked_stages
 from rocketlib.thrust import exhaust_velocity
 
 
@@ -327,37 +327,6 @@ def sounding_rocket(m0, *, mf, mdot, isp):
     )
 
 
-@dataclass(frozen=True)
-class SoundingStage:
-    """One stage of a staged sounding rocket.
-
-    Attributes
-    ----------
-    propellant_mass : float
-        Propellant burned by the stage, > 0 [kg].
-    empty_mass : float
-        Mass of the stage without propellant (dropped at its burnout), > 0 [kg].
-    isp : float
-        Specific impulse, > 0 [s].
-    mdot : float
-        Constant propellant mass flow rate, > 0 [kg/s].
-    """
-
-    propellant_mass: float
-    empty_mass: float
-    isp: float
-    mdot: float
-
-    def __post_init__(self):
-        for name in ("propellant_mass", "empty_mass", "isp", "mdot"):
-            object.__setattr__(self, name, require_positive(name, getattr(self, name)))
-
-    @property
-    def loaded_mass(self) -> float:
-        """Propellant plus empty mass of the stage [kg]."""
-        return self.propellant_mass + self.empty_mass
-
-
 @dataclass(frozen=True, eq=False)
 class StagedSoundingResult:
     """Flight of a drag-free staged sounding rocket under constant gravity.
@@ -410,25 +379,14 @@ class StagedSoundingResult:
         return "\n".join(lines)
 
 
-def _validated_coast_times(coast_times, count):
-    if isinstance(coast_times, str | bytes) or not isinstance(coast_times, Sequence | np.ndarray):
-        raise ValueError(f"coast_times must be a sequence of durations [s], got {coast_times!r}")
-    if len(coast_times) != count:
-        raise ValueError(
-            f"coast_times must have {count} {'entry' if count == 1 else 'entries'} (one between "
-            f"each pair of consecutive stages), got {len(coast_times)}: {coast_times!r}"
-        )
-    return [require_nonnegative(f"coast_times[{i}]", t) for i, t in enumerate(coast_times)]
-
-
 def _ground_error(coasts, where):
     return ValueError(
-        f"coast_times = {coasts} let the vehicle fall back to the ground (h < 0) "
+        f"coast_times = {list(coasts)} let the vehicle fall back to the ground (h < 0) "
         f"{where}, before the last burnout; shorten the coasts"
     )
 
 
-def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
+def staged_sounding_rocket(stages, *, payload_mass, coast_times=None):
     """Vertical flight of a staged sounding rocket, drag-free under constant gravity.
 
     Stage 1 burns with the whole vehicle (all stages plus payload) and is dropped
@@ -453,14 +411,16 @@ def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
 
     Parameters
     ----------
-    stages : sequence of SoundingStage
-        The stages in firing order, stage 1 (bottom) first; at least one.
+    stages : sequence of Stage
+        The stages in firing order, stage 1 (bottom) first; at least one, each with its
+        engine (a mass flow ``mdot`` or a ``thrust``).
     payload_mass : float
         Mass carried above the last stage, >= 0 [kg] (0 if the payload is
         counted in the last stage's empty mass).
     coast_times : sequence of float, optional
         Delays between each burnout and the next ignition, ``len(stages) - 1``
-        entries, each >= 0 [s]. Default: none (a single stage).
+        entries, each >= 0 [s]. None (the default): no coasts, each stage ignites
+        at the burnout of the one below.
 
     Returns
     -------
@@ -476,13 +436,9 @@ def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
         falls back to the ground before the last burnout, in a coast or in a
         burn too weak to stop the fall (naming ``coast_times``).
     """
-    if isinstance(stages, SoundingStage) or not isinstance(stages, Sequence) or not stages:
-        raise ValueError(f"stages must be a non-empty sequence of SoundingStage, got {stages!r}")
-    for i, stage in enumerate(stages):
-        if not isinstance(stage, SoundingStage):
-            raise ValueError(f"stages[{i}] must be a SoundingStage, got {stage!r}")
+    stages = checked_stages(stages, flown=True)
     payload_mass = require_nonnegative("payload_mass", payload_mass)
-    coasts = _validated_coast_times(coast_times, len(stages) - 1)
+    coasts = checked_coasts(coast_times, len(stages) - 1)
 
     # Mass carried above each stage: the later stages and the payload.
     above = [payload_mass] * len(stages)
@@ -496,14 +452,15 @@ def staged_sounding_rocket(stages, *, payload_mass, coast_times=()):
         m_i = stage.loaded_mass + above[i]
         m_f = m_i - stage.propellant_mass
         c = exhaust_velocity(stage.isp)
+        mdot = stage.engine()[1]
         if i == 0:
             # On the pad the vehicle rests on the ground, which the model does not have: with
             # thrust <= weight the formulas would sink it below the surface.
-            _require_thrust_above_weight("stages[0].mdot", stage.mdot, m_i, c, liftoff=True)
+            _require_thrust_above_weight("stages[0].mdot", mdot, m_i, c, liftoff=True)
         ignition.append((t, h, v))
-        t_bo, v_bo, h_bo, t_apogee, h_apogee = _burn(m_i, m_f, stage.mdot, c, t, v, h)
-        for s, rising in _burn_turning_points(m_i, m_f, stage.mdot, c, v):
-            h_s = _burn_altitude(s, m_i, stage.mdot, c, v, h)
+        t_bo, v_bo, h_bo, t_apogee, h_apogee = _burn(m_i, m_f, mdot, c, t, v, h)
+        for s, rising in _burn_turning_points(m_i, m_f, mdot, c, v):
+            h_s = _burn_altitude(s, m_i, mdot, c, v, h)
             if rising and h_s < 0:  # the lowest point of the burn, below ground
                 raise _ground_error(coasts, f"during the burn of stage {i + 1}")
             if not rising:  # a stage too weak to hold the climb: the path tops out mid-burn

@@ -19,6 +19,7 @@ from rocketlib.ascent import AscentResult, pitchover_angle_for_ascent, simulate_
 from rocketlib.constants import G0
 from rocketlib.orbits import launch_delta_v
 from rocketlib.staging import OptimalStagingResult, Stage, optimal_staging
+from rocketlib.tables import fixed
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,7 +82,7 @@ class OrbitSizingResult:
             lines.append(
                 f"{i:4d}  {s.required_delta_v / 1e3:9.3f} {s.design.total_mass / 1e3:7.1f} "
                 f"{s.ascent.burnout_altitude / 1e3:10.1f} {s.flown_losses / 1e3:16.3f} "
-                f"{round(s.ascent.orbit_speed_margin, 1) + 0.0:14.1f}"
+                f"{fixed(s.ascent.orbit_speed_margin, 1):>14}"
             )
         return "\n".join(lines)
 

@@ -802,7 +802,13 @@ def _frozen_bools(values):
 
 @dataclass(frozen=True)
 class Stage:
-    """One stage of a tandem-stacked vehicle, given by its masses (Fig. 13.5).
+    """One stage of a tandem-stacked vehicle (Fig. 13.5): its masses, its Isp and its engine.
+
+    The masses and the Isp are all that the field-free sizing of Sections 13.5-13.6 asks
+    for. A stage that is flown (:func:`rocketlib.simulate_ascent`,
+    :func:`rocketlib.staged_sounding_rocket`) needs its engine as well, given either by
+    its thrust T or by its propellant mass flow mdot: one of the two, since Eq. (13.20)
+    ties them, T = mdot Isp g0 (:meth:`engine` gives both).
 
     Attributes
     ----------
@@ -813,31 +819,85 @@ class Stage:
     isp : float
         Specific impulse, > 0 [s].
     thrust : float or None, optional
-        Constant thrust of the stage, > 0 [N]; it sets the mass flow T/(Isp g0)
-        and so the burn time. Only a flown ascent needs it
-        (:func:`rocketlib.simulate_ascent`); None (the default) for the
-        field-free sizing of 13.5-13.6.
+        Constant thrust of the stage, > 0 [N]; None (the default) if not given.
+    mdot : float or None, optional
+        Constant propellant mass flow rate, > 0 [kg/s]; None (the default) if not given.
+        Not together with ``thrust``.
+
+    Examples
+    --------
+    The first stage of Problem 13.1's sounding rocket, given by its mass flow:
+
+    >>> s = Stage(propellant_mass=450.0, empty_mass=150.0, isp=230.0, mdot=30.0)
+    >>> s.loaded_mass, round(s.engine()[0])
+    (600.0, 67689)
     """
 
     propellant_mass: float
     empty_mass: float
     isp: float
     thrust: float | None = None
+    mdot: float | None = None
 
     def __post_init__(self):
         for name in ("propellant_mass", "empty_mass", "isp"):
             object.__setattr__(self, name, require_positive(name, getattr(self, name)))
+        for name in ("thrust", "mdot"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, require_positive(name, getattr(self, name)))
+        if self.thrust is not None and self.mdot is not None:
+            raise ValueError(
+                f"thrust and mdot must not both be given (Eq. 13.20 ties them: T = mdot Isp "
+                f"g0), got thrust={self.thrust} and mdot={self.mdot}"
+            )
+
+    @property
+    def loaded_mass(self) -> float:
+        """Propellant plus empty mass of the stage [kg]."""
+        return self.propellant_mass + self.empty_mass
+
+    def engine(self) -> tuple[float, float] | None:
+        """(thrust [N], mass flow [kg/s]): the one given and the other by Eq. (13.20).
+
+        None for a stage given by its masses alone.
+        """
+        c = exhaust_velocity(self.isp)
         if self.thrust is not None:
-            object.__setattr__(self, "thrust", require_positive("thrust", self.thrust))
+            return self.thrust, self.thrust / c
+        if self.mdot is not None:
+            return self.mdot * c, self.mdot
+        return None
 
 
-def _validated_stages(stages):
+def checked_stages(stages, *, flown=False) -> tuple[Stage, ...]:
+    """``stages`` as a tuple, checked: a non-empty list or tuple of :class:`Stage`.
+
+    With ``flown`` every stage must have its engine (a thrust or a mass flow).
+    """
     if isinstance(stages, Stage) or not isinstance(stages, list | tuple) or not stages:
         raise ValueError(f"stages must be a non-empty sequence of Stage, got {stages!r}")
     for i, stage in enumerate(stages):
         if not isinstance(stage, Stage):
             raise ValueError(f"stages[{i}] must be a Stage, got {stage!r}")
-    return stages
+        if flown and stage.engine() is None:
+            raise ValueError(f"stages[{i}].thrust must be given (> 0 N), or its mdot "
+                             f"(> 0 kg/s), to fly the stage; got neither")
+    return tuple(stages)
+
+
+def checked_coasts(coast_times, count) -> tuple[float, ...]:
+    """The coasts between ``count + 1`` stages, each >= 0 [s]; None means none (all zero)."""
+    if coast_times is None:
+        return (0.0,) * count
+    vector = isinstance(coast_times, np.ndarray) and coast_times.ndim == 1
+    if not (vector or isinstance(coast_times, list | tuple)):
+        raise ValueError(f"coast_times must be a sequence of durations [s], got {coast_times!r}")
+    if len(coast_times) != count:
+        raise ValueError(
+            f"coast_times must have {count} {'entry' if count == 1 else 'entries'} (one between "
+            f"each pair of consecutive stages), got {len(coast_times)}: {coast_times!r}"
+        )
+    return tuple(require_nonnegative(f"coast_times[{i}]", t) for i, t in enumerate(coast_times))
 
 
 def _stage_delta_vs(stages, m_pl):
@@ -885,7 +945,7 @@ def staged_delta_v(stages, payload_mass):
     >>> round(staged_delta_v(stages, 10_000))
     7407
     """
-    stages = _validated_stages(stages)
+    stages = checked_stages(stages)
     m_pl = require_nonnegative("payload_mass", payload_mass)
     return _staged_delta_v(stages, m_pl)
 
@@ -907,7 +967,7 @@ def stage_delta_vs(stages, payload_mass):
     numpy.ndarray
         Velocity increment of each stage, stage 1 first [m/s].
     """
-    stages = _validated_stages(stages)
+    stages = checked_stages(stages)
     m_pl = require_nonnegative("payload_mass", payload_mass)
     return frozen_array(_stage_delta_vs(stages, m_pl))
 
@@ -950,7 +1010,7 @@ def payload_for_delta_v(delta_v, stages):
     110770.0
     """
     dv = require_positive("delta_v", delta_v)
-    stages = _validated_stages(stages)
+    stages = checked_stages(stages)
     dv_max = _staged_delta_v(stages, 0.0)
     if dv_max <= dv:
         raise InfeasibleDesignError(

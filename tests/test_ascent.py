@@ -12,7 +12,6 @@ from rocketlib import (
     G0,
     MU_EARTH,
     R_EARTH,
-    SoundingStage,
     Stage,
     circular_orbit_speed,
     pitchover_angle_for_ascent,
@@ -58,8 +57,8 @@ def test_dop853_bad_span():
 # A climbing two-stage sounding rocket whose second stage pulls less than its weight:
 # T/W at ignition = mdot c / (m g0) = 2 * 2943 / (300 * 9.81) = 2.0 (stage 1), and
 # 0.25 * 2943 / (120 * 9.81) = 0.625 (stage 2).
-STRONG = SoundingStage(propellant_mass=150.0, empty_mass=30.0, isp=300.0, mdot=2.0)
-WEAK = SoundingStage(propellant_mass=60.0, empty_mass=40.0, isp=300.0, mdot=0.25)
+STRONG = Stage(propellant_mass=150.0, empty_mass=30.0, isp=300.0, mdot=2.0)
+WEAK = Stage(propellant_mass=60.0, empty_mass=40.0, isp=300.0, mdot=0.25)
 
 
 def _vertical_flight(stages, payload, coast):
@@ -109,7 +108,7 @@ def test_weak_upper_stage_tops_out_during_its_burn():
     # A 145 s coast leaves stage 2 about 100 m/s; its 80 s burn at T/W from 0.625 to 0.78
     # cannot hold the climb, so the highest point of the flight lies inside the burn, not at a
     # burnout or an apogee, and the vehicle is falling at burnout.
-    short = SoundingStage(propellant_mass=20.0, empty_mass=80.0, isp=300.0, mdot=0.25)
+    short = Stage(propellant_mass=20.0, empty_mass=80.0, isp=300.0, mdot=0.25)
     r = staged_sounding_rocket([STRONG, short], payload_mass=0.0, coast_times=[145.0])
     assert 0 < r.ignition_speeds[1] < 150
     assert r.ignition_times[1] < r.max_altitude_time < r.burnout_times[1]
@@ -170,8 +169,7 @@ def test_two_stage_ascent_matches_the_independent_cartesian_reference(latitude):
 def test_one_stage_without_rotation_is_simulate_gravity_turn():
     # Example 13.3's vehicle as a one-stage ascent: the same flight to 1e-9 relative.
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter)
     g = simulate_gravity_turn(v.m0, thrust=v.thrust, isp=v.isp, mass_ratio=v.mass_ratio,
                               diameter=v.diameter)
@@ -221,8 +219,7 @@ def test_example_13_3_alone_cannot_reach_orbit():
     # 7.44 km/s of ideal speed, less than the circular speed below about 800 km (7.46 km/s
     # there), so even before any loss it is short by v_c(h_bo) - c ln n.
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     gamma0 = pitchover_angle_for_ascent([stage], payload_mass=0.0, diameter=v.diameter)
     r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
     assert r.burnout_gamma_deg == pytest.approx(0.0, abs=1e-7)
@@ -246,7 +243,7 @@ def test_example_13_3_alone_cannot_reach_orbit():
         (dict(drag_coefficient=-0.5), "drag_coefficient must be >= 0"),
         (dict(pitchover_altitude=0.0), "pitchover_altitude must be > 0"),
         (dict(pitchover_angle_deg=95.0), r"pitchover_angle_deg must be in \(0, 90\]"),
-        (dict(coast_times=[1.0, 2.0]), "coast_times must have 1 entries"),
+        (dict(coast_times=[1.0, 2.0]), "coast_times must have 1 entry"),
         (dict(coast_times=[-1.0]), r"coast_times\[0\] must be >= 0"),
         (dict(coast_times="4"), "coast_times must be a sequence"),
         (dict(launch_latitude_deg=91.0), r"launch_latitude_deg must be in \[-90, 90\]"),
@@ -257,6 +254,15 @@ def test_simulate_ascent_bad_input(change, message):
     stages, payload = args.pop("stages"), args.pop("payload_mass")
     with pytest.raises(ValueError, match=message):
         simulate_ascent(stages, payload_mass=payload, **args)
+
+
+def test_a_stage_given_by_its_mass_flow_flies_the_same_ascent():
+    by_flow = [dataclasses.replace(s, thrust=None, mdot=s.thrust / (s.isp * G0))
+               for s in TWO_STAGES]
+    ours = simulate_ascent(by_flow, payload_mass=_M_PL, **FLIGHT)
+    theirs = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT)
+    for key in KEYS:
+        assert getattr(ours, key) == pytest.approx(getattr(theirs, key), rel=1e-12), key
 
 
 def test_stage_thrust_field():

@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 from rocketlib import (
     G0,
     SoundingRocketResult,
-    SoundingStage,
+    Stage,
     StagedSoundingResult,
     burn_time,
     delta_v,
@@ -362,8 +362,8 @@ def test_burn_time_message_states_the_bound():
 # A small two-stage solid sounding rocket for the staged tests (our data; the chapter's
 # Problem 13.1 has this shape, but its data table is missing from our copy).
 TWO_STAGE = [
-    SoundingStage(propellant_mass=249.5 - 170.1, empty_mass=170.1 - 113.4, isp=300, mdot=10.61),
-    SoundingStage(propellant_mass=113.4 - 58.97, empty_mass=58.97, isp=235, mdot=4.053),
+    Stage(propellant_mass=249.5 - 170.1, empty_mass=170.1 - 113.4, isp=300, mdot=10.61),
+    Stage(propellant_mass=113.4 - 58.97, empty_mass=58.97, isp=235, mdot=4.053),
 ]
 
 
@@ -379,7 +379,7 @@ def _burns(stages, payload_mass):
 def test_single_stage_reduces_exactly_to_sounding_rocket():
     # masses exact in binary, so that stage + payload sums to m0 without round-off
     m0, mf, payload = M0, 9_714.25, 1_000.0
-    stage = SoundingStage(propellant_mass=m0 - mf, empty_mass=mf - payload, isp=ISP, mdot=MDOT)
+    stage = Stage(propellant_mass=m0 - mf, empty_mass=mf - payload, isp=ISP, mdot=MDOT)
     staged = staged_sounding_rocket([stage], payload_mass=payload)
     single = sounding_rocket(m0, mf=mf, mdot=MDOT, isp=ISP)
     assert staged.ignition_times.tolist() == [0.0]
@@ -393,7 +393,7 @@ def test_single_stage_reduces_exactly_to_sounding_rocket():
 def test_single_stage_example_13_2():
     # Chapter 13, Example 13.2 as a one-stage staged rocket (payload in the empty mass):
     # t_bo = 238.8 s, h_bo = 337.6 km, v_bo = 5.102 km/s, h_max = 1664.6 km
-    stage = SoundingStage(propellant_mass=M0 - MF, empty_mass=MF, isp=ISP, mdot=MDOT)
+    stage = Stage(propellant_mass=M0 - MF, empty_mass=MF, isp=ISP, mdot=MDOT)
     r = staged_sounding_rocket((stage,), payload_mass=0.0)
     assert r.burnout_times[0] == pytest.approx(238.8, abs=0.05)
     assert r.burnout_altitudes[0] / 1e3 == pytest.approx(337.6, abs=0.05)
@@ -424,9 +424,9 @@ def test_two_stages_match_numerical_integration():
 
 def test_three_stages_with_payload_match_numerical_integration():
     stages = [
-        SoundingStage(propellant_mass=40_000, empty_mass=5_000, isp=280, mdot=400),
-        SoundingStage(propellant_mass=9_000, empty_mass=1_200, isp=320, mdot=80),
-        SoundingStage(propellant_mass=1_500, empty_mass=300, isp=340, mdot=12),
+        Stage(propellant_mass=40_000, empty_mass=5_000, isp=280, mdot=400),
+        Stage(propellant_mass=9_000, empty_mass=1_200, isp=320, mdot=80),
+        Stage(propellant_mass=1_500, empty_mass=300, isp=340, mdot=12),
     ]
     _check_against_integration(stages, 250.0, [0.0, 12.5])
 
@@ -499,10 +499,47 @@ def test_bad_payload_mass(bad):
         staged_sounding_rocket(TWO_STAGE, payload_mass=bad, coast_times=[3.0])
 
 
-@pytest.mark.parametrize("bad", BAD_POSITIVE)
-@pytest.mark.parametrize("name", ["propellant_mass", "empty_mass", "isp", "mdot"])
-def test_sounding_stage_rejects_bad_fields(name, bad):
-    fields = {"propellant_mass": 100.0, "empty_mass": 20.0, "isp": 250.0, "mdot": 10.0}
-    fields[name] = bad
+@pytest.mark.parametrize(
+    ("name", "bad"),
+    [(name, bad) for name in ("propellant_mass", "empty_mass", "isp", "mdot", "thrust")
+     for bad in BAD_POSITIVE if not (bad is None and name in ("mdot", "thrust"))],  # not given
+)
+def test_stage_rejects_bad_fields(name, bad):
+    fields = {"propellant_mass": 100.0, "empty_mass": 20.0, "isp": 250.0, name: bad}
     with pytest.raises(ValueError, match=name):
-        SoundingStage(**fields)
+        Stage(**fields)
+
+
+def test_stage_takes_its_thrust_or_its_mass_flow_not_both():
+    with pytest.raises(ValueError, match="thrust and mdot must not both be given"):
+        Stage(propellant_mass=100.0, empty_mass=20.0, isp=250.0, thrust=3e4, mdot=10.0)
+    by_flow = Stage(propellant_mass=100.0, empty_mass=20.0, isp=250.0, mdot=10.0)
+    by_thrust = Stage(propellant_mass=100.0, empty_mass=20.0, isp=250.0, thrust=10.0 * 250 * G0)
+    assert by_flow.engine() == pytest.approx(by_thrust.engine(), rel=1e-15)  # Eq. (13.20)
+    assert Stage(propellant_mass=100.0, empty_mass=20.0, isp=250.0).engine() is None
+
+
+def test_sounding_stage_is_the_one_stage():
+    import rocketlib
+
+    assert rocketlib.SoundingStage is Stage
+
+
+def test_a_stage_given_by_its_thrust_flies_the_same():
+    by_thrust = [dataclasses.replace(s, mdot=None, thrust=s.mdot * s.isp * G0) for s in TWO_STAGE]
+    ours = staged_sounding_rocket(by_thrust, payload_mass=0.0, coast_times=[3.0])
+    theirs = staged_sounding_rocket(TWO_STAGE, payload_mass=0.0, coast_times=[3.0])
+    assert ours.burnout_altitudes == pytest.approx(theirs.burnout_altitudes, rel=1e-12)
+    assert ours.max_altitude == pytest.approx(theirs.max_altitude, rel=1e-12)
+
+
+def test_no_coast_times_means_no_coasts():
+    r = staged_sounding_rocket(TWO_STAGE, payload_mass=0.0)
+    assert r.ignition_times[1] == r.burnout_times[0]
+    assert r.max_altitude == staged_sounding_rocket(TWO_STAGE, payload_mass=0.0,
+                                                    coast_times=[0.0]).max_altitude
+
+
+def test_a_stage_without_its_engine_cannot_fly():
+    with pytest.raises(ValueError, match=r"stages\[1\]\.thrust must be given .* or its mdot"):
+        staged_sounding_rocket([TWO_STAGE[0], Stage(1.0, 1.0, 300.0)], payload_mass=0.0)

@@ -35,7 +35,6 @@ from rocketlib.performance import (
 )
 from rocketlib.sizing import size_for_orbit
 from rocketlib.staging import (
-    Stage,
     burnout_velocity_limit,
     optimal_staging,
     payload_for_delta_v,
@@ -611,8 +610,7 @@ def _eo_1():
 )
 def _eo_2():
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     gamma0 = pitchover_angle_for_ascent([stage], payload_mass=0.0, diameter=v.diameter)
     r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
     return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}
