@@ -183,7 +183,9 @@ def fly(phases, pitchover_altitude, gamma0):
     """Integrate a flight through consecutive phases with :func:`rocketlib.integrators.dop853`.
 
     Vertical until the pitchover altitude (an event), then the gravity turn; the flight
-    ends at the end of the last phase or where it hits the ground (an event).
+    ends at the end of the last phase or where it hits the ground (an event). A turn
+    whose speed falls to zero (another event) has no answer: the path angle's rate,
+    Eq. (13.7), divides by the speed.
     """
     rotating = phases[0].omega != 0.0
     extra = (_ATOL[4],) if rotating else ()
@@ -208,6 +210,9 @@ def fly(phases, pitchover_altitude, gamma0):
     def ground_turn(t, y):
         return y[3]
 
+    def stalled(t, y):
+        return y[0]
+
     for index, phase in enumerate(phases):
         t = phase.t_start
         while t < phase.t_end and impact is None:
@@ -218,13 +223,16 @@ def fly(phases, pitchover_altitude, gamma0):
             else:
                 try:
                     sol = dop853(phase.turn_rates, (t, phase.t_end), state, rtol=_RTOL,
-                                 atol=atol_turn, first_step=step, events=((ground_turn, -1),))
-                except (ValueError, ZeroDivisionError):
+                                 atol=atol_turn, first_step=step,
+                                 events=((ground_turn, -1), (stalled, -1)))
+                except (ValueError, ZeroDivisionError):  # v = 0 met in a stage of a step
                     sol = None
-                if sol is None or min(s[4][0] for s in sol._steps) <= 0:
+                if sol is None or sol.event == 1:
+                    when = t if sol is None else sol.t_end
                     raise InfeasibleDesignError(
-                        f"the vehicle lost all its speed before burnout (t = {t:.1f} s); "
-                        "pitchover_angle_deg is too small for this thrust"
+                        f"the vehicle lost all its speed (by t = {when:.1f} s) before the last "
+                        "burnout: pitchover_angle_deg is too small for this thrust, or a "
+                        "coast too long"
                     )
             segments.append(Segment(index, vertical, t, sol.t_end, sol))
             step = sol.last_step

@@ -229,15 +229,6 @@ def require_less(name: str, value, bound: float, bound_text: str | None = None) 
     return value
 
 
-def require_nonnegative_values(name: str, value):
-    """Return a scalar as a float, an array-like as a float ndarray; every entry finite and >= 0.
-
-    For inputs that may be one value or an array of them (e.g. an ambient pressure profile).
-    The same as :func:`nonnegative_values`.
-    """
-    return nonnegative_values(name, value)
-
-
 def frozen_array(values) -> np.ndarray:
     """Return ``values`` as a read-only float array, so a frozen result stays frozen."""
     array = np.array(values, dtype=float)

@@ -1,19 +1,20 @@
-"""The chapter's Runge-Kutta-Fehlberg 4(5) integrator, for reproducing its tables.
+"""The two integrators behind the flights: the chapter's RKF4(5) and a lean DOP853.
 
-Example 13.3 was computed with the chapter's own ``rkf45`` routine (Appendix
-D.4 of the book, a MATLAB function). To reproduce its printed output to the
-last digit we need the same method with the same step-size control, including
-its two peculiarities:
+:func:`rkf45` is the chapter's own Runge-Kutta-Fehlberg 4(5) routine (Appendix D.4 of
+the book, a MATLAB function), with which Example 13.3 was computed. To reproduce the
+example's printed output to its last digit it keeps the routine's step-size control,
+including two habits of it:
 
-* the error allowed on a step is ``tol * max(max|y|, 1)``: one absolute bound
-  for all state components, set by the largest of them (for the gravity turn,
-  the downrange distance or altitude in metres);
-* the solution is advanced with the fifth-order weights, and the last step is
-  shortened to land on the final time *after* its stages were evaluated with
-  the longer step, so the final point carries a small extra error.
+* the error allowed on a step is ``tol * max(max|y|, 1)``: one absolute bound for all
+  the components of the state, set by the largest of them (for the gravity turn, the
+  downrange distance or the altitude in metres);
+* the solution is advanced with the fifth-order weights, and the last step is cut short
+  to land on the final time only *after* its stages were evaluated with the longer step,
+  so the final point carries a small extra error.
 
-For converged answers use :func:`rocketlib.simulate_gravity_turn` with its
-default ``integrator="adaptive"`` instead.
+:func:`dop853` is the converged integrator of :func:`rocketlib.simulate_gravity_turn`
+(its default ``integrator="adaptive"``) and :func:`rocketlib.simulate_ascent`: Dormand
+and Prince's eighth-order method with its dense output and terminal events.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.integrate._ivp import dop853_coefficients as _dop
+from scipy.integrate import DOP853 as _SCIPY_DOP853
 from scipy.optimize import brentq as _brentq
 
 from rocketlib._validation import require_positive, require_real
@@ -78,6 +79,18 @@ def rkf45(rates, t_span, y0, tol=RKF45_TOLERANCE, stop=None):
         For a bad span or tolerance, or when the step size falls below the
         resolution of the time variable (the chapter's routine warns and stops
         there; we raise instead, so no truncated solution passes unnoticed).
+
+    Examples
+    --------
+    dy/dt = y from y(0) = 1: every point but the last follows e^t to the tolerance; the
+    last, shortened after its stages were taken with the longer step, misses e by 1e-3.
+
+    >>> import math
+    >>> t, y = rkf45(lambda t, y: y, (0.0, 1.0), [1.0])
+    >>> bool(max(abs(y[:-1, 0] - [math.exp(s) for s in t[:-1]])) < 1e-7)
+    True
+    >>> float(t[-1]), round(float(y[-1, 0]) - math.e, 4)
+    (1.0, 0.0009)
     """
     t0 = require_real("t_span[0]", t_span[0])
     tf = require_real("t_span[1]", t_span[1])
@@ -113,25 +126,25 @@ def rkf45(rates, t_span, y0, tol=RKF45_TOLERANCE, stop=None):
 # Dormand and Prince's explicit Runge-Kutta method of order 8 with error estimators of
 # orders 5 and 3 and a dense output of order 7 (E. Hairer, S. P. Norsett, G. Wanner,
 # *Solving Ordinary Differential Equations I*, 2nd ed., Sec. II.10): the method of scipy's
-# ``solve_ivp(method="DOP853")``, whose coefficient tables we use, with the same step-size
-# control. It is written out here, lean, because the live book runs the gravity turn in the
-# reader's browser, where every Python-level call is expensive: the right-hand side is called
-# with a plain list and may return any sequence, no wrapper sits between the stages, and the
-# three extra stages of the dense output are only computed for the steps that are sampled.
+# ``solve_ivp(method="DOP853")``, whose coefficient tables (attributes of the public class
+# ``scipy.integrate.DOP853``) we use, with the same step-size control. It is written out
+# here, lean, because the live book runs the gravity turn in the reader's browser, where
+# every Python-level call is expensive: the right-hand side is called with a plain list and
+# may return any sequence, no wrapper sits between the stages, and the three extra stages of
+# the dense output are only computed for the steps that are sampled.
 
-_N_STAGES = 12
-_DOP_A = _dop.A[:_N_STAGES, :_N_STAGES]
-_DOP_B = _dop.B
-_DOP_C = _dop.C[:_N_STAGES].tolist()
-_DOP_E3 = _dop.E3
-_DOP_E5 = _dop.E5
-_DOP_D = _dop.D
-_DOP_A_EXTRA = _dop.A[_N_STAGES + 1:]
-_DOP_C_EXTRA = _dop.C[_N_STAGES + 1:].tolist()
+_N_STAGES = _SCIPY_DOP853.n_stages  # 12
+_DOP_A = _SCIPY_DOP853.A
+_DOP_C = _SCIPY_DOP853.C.tolist()
+_DOP_E3 = _SCIPY_DOP853.E3
+_DOP_E5 = _SCIPY_DOP853.E5
+_DOP_D = _SCIPY_DOP853.D
+_DOP_A_EXTRA = _SCIPY_DOP853.A_EXTRA
+_DOP_C_EXTRA = _SCIPY_DOP853.C_EXTRA.tolist()
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
 # (stage, c_s, row s of A up to the diagonal) for the stages after the first
 _DOP_STAGES = tuple((s, _DOP_C[s], _DOP_A[s, :s].copy()) for s in range(1, _N_STAGES))
-_DOP_B12 = _DOP_B[:_N_STAGES].copy()
+_DOP_B12 = _SCIPY_DOP853.B[:_N_STAGES].copy()
 
 
 class DenseSolution:

@@ -157,10 +157,9 @@ def size_for_orbit(isp, *, structural_ratio, payload_mass, thrust_to_weight, dia
         raise ValueError(f"thrust_to_weight[0] must be > 1 to lift off, got {tw[0]}")
     tolerance = require_positive("tolerance", tolerance)
     assumed_losses = require_real("assumed_losses", assumed_losses)
-    latitude = 0.0 if launch_latitude_deg is None else launch_latitude_deg
+    # Without rotation there is no credit for it: the budget of a launch from the pole.
+    latitude = 90.0 if launch_latitude_deg is None else launch_latitude_deg
     required = launch_delta_v(orbit_altitude, latitude_deg=latitude, losses=assumed_losses)
-    if launch_latitude_deg is None:  # no rotation: no credit
-        required = launch_delta_v(orbit_altitude, latitude_deg=90.0, losses=assumed_losses)
     flight = dict(diameter=diameter, drag_coefficient=drag_coefficient,
                   pitchover_altitude=pitchover_altitude, coast_times=coast_times,
                   launch_latitude_deg=launch_latitude_deg)

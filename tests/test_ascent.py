@@ -12,6 +12,7 @@ from rocketlib import (
     G0,
     MU_EARTH,
     R_EARTH,
+    InfeasibleDesignError,
     Stage,
     circular_orbit_speed,
     pitchover_angle_for_ascent,
@@ -263,6 +264,14 @@ def test_a_stage_given_by_its_mass_flow_flies_the_same_ascent():
     theirs = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT)
     for key in KEYS:
         assert getattr(ours, key) == pytest.approx(getattr(theirs, key), rel=1e-12), key
+
+
+def test_a_flight_that_stalls_in_the_turn_has_no_answer():
+    # Pitched over by nothing (gamma_0 = 90 deg), stage 1's vehicle coasts straight up for
+    # ten minutes: its speed falls to zero at the top, where Eq. (13.7) divides by it.
+    with pytest.raises(InfeasibleDesignError, match="lost all its speed"):
+        simulate_ascent(TWO_STAGES, payload_mass=_M_PL, diameter=8.0, coast_times=[600.0],
+                        pitchover_angle_deg=90.0)
 
 
 def test_stage_thrust_field():
