@@ -1,6 +1,13 @@
-"""The arrows point one way: presentation and data use the physics, never the reverse."""
+"""The library's layout: each module in its layer, every import pointing down, no circle.
+
+The layers, bottom first, and within each its modules bottom first. A module may import
+only modules listed before it (the modules of one package, ``figures`` or ``exercises``,
+may also import each other, without a circle). CONTRIBUTING.md ("Library layout") draws
+the same picture.
+"""
 
 import ast
+import inspect
 from pathlib import Path
 
 import pytest
@@ -8,42 +15,147 @@ import pytest
 import rocketlib
 
 PACKAGE = Path(rocketlib.__file__).parent
-PHYSICS = ("_flight", "_validation", "ascent", "atmosphere", "constants", "integrators",
-           "lagrange", "orbits", "performance", "sizing", "staging", "tables", "thrust",
-           "trajectory")
-NOT_FROM_PHYSICS = ("rocketlib.book", "rocketlib.examples", "rocketlib.exercises",
-                    "rocketlib.figures", "rocketlib.widgets")
+
+LAYERS = {
+    # already formatted cells as a table: no physics in it, used by the physics' results
+    "format": ("tables",),
+    # the chapter's physics, from its constants and input checks up to sizing for orbit
+    "physics": ("constants", "_validation", "atmosphere", "thrust", "orbits", "lagrange",
+                "integrators", "staging", "performance", "_flight", "trajectory", "ascent",
+                "sizing"),
+    # the chapter's vehicles and data sets
+    "data": ("examples",),
+    # what the reader sees: figures, explorers, exercises, the book's helpers
+    "presentation": ("figures", "widgets", "exercises", "book"),
+}
+ORDER = tuple(name for modules in LAYERS.values() for name in modules)
+RANK = {name: rank for rank, name in enumerate(ORDER)}
+
+# Imports that point up, each a re-export kept because notebooks still import the name from
+# the old place (book/*.ipynb); each goes when no notebook does, and this entry with it.
+UPWARD_FOR_NOTEBOOKS = {
+    ("tables", "book"): "rounded and printed_vs_ours, re-exported lazily by rocketlib.tables",
+    ("exercises", "book"): "glue_exercises, wrapped by rocketlib.exercises",
+}
+
+GUI = ("matplotlib", "ipywidgets", "IPython", "myst_nb")
 
 
-def imported_modules(path):
-    """What a module imports when it is imported (its top-level statements).
+def module_name(path):
+    """'staging' for rocketlib/staging.py, 'figures.ascent', 'exercises' for a package."""
+    parts = path.relative_to(PACKAGE).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
-    rocketlib.tables still re-exports the helpers that moved to rocketlib.book, lazily,
-    inside a module __getattr__, until the notebooks import them from rocketlib.book.
+
+MODULES = {module_name(p): p for p in PACKAGE.rglob("*.py") if module_name(p)}
+
+
+def imports(path):
+    """Every module a file of rocketlib imports, at its top or inside a function."""
+    package = "rocketlib." + module_name(path) if module_name(path) else "rocketlib"
+    if path.name != "__init__.py":
+        package = package.rpartition(".")[0]
+    return imports_in(path.read_text(encoding="utf-8"), package)
+
+
+def imports_in(source, package):
+    """The absolute names of the modules imported anywhere in ``source`` (a file of ``package``).
+
+    ``from rocketlib import trajectory`` gives ``rocketlib.trajectory``;
+    ``from rocketlib.staging import Stage`` gives ``rocketlib.staging``.
     """
-    tree = ast.parse(path.read_text(encoding="utf-8"))
-    for node in tree.body:
-        if isinstance(node, ast.ImportFrom) and node.module:
-            yield node.module
-            yield from (f"{node.module}.{a.name}" for a in node.names)
-        elif isinstance(node, ast.Import):
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
             yield from (a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:  # relative: from the file's package, up level - 1
+                anchor = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                base = f"{anchor}.{base}" if base else anchor
+            for alias in node.names:  # a submodule imported by name, or a name of a module
+                candidate = f"{base}.{alias.name}"
+                yield candidate if candidate.removeprefix("rocketlib.") in MODULES else base
 
 
-@pytest.mark.parametrize("module", PHYSICS)
-def test_physics_never_imports_presentation_or_data(module):
-    for name in imported_modules(PACKAGE / f"{module}.py"):
-        assert not name.startswith(NOT_FROM_PHYSICS), f"rocketlib.{module} imports {name}"
-        assert not name.startswith(("matplotlib", "ipywidgets", "IPython", "myst_nb")), (
-            f"rocketlib.{module} imports {name}")
+def arrows():
+    """(importer, imported) between rocketlib's modules; 'rocketlib' is its public API."""
+    found = set()
+    for name, path in MODULES.items():
+        for target in imports(path):
+            if target == "rocketlib":
+                found.add((name, "rocketlib"))
+            elif target.startswith("rocketlib."):
+                inside = target.removeprefix("rocketlib.")
+                while inside and inside not in MODULES:  # rocketlib.a.b of a module a
+                    inside = inside.rpartition(".")[0]
+                if inside != name:
+                    found.add((name, inside or "rocketlib"))
+    return found
 
 
-def test_every_module_is_accounted_for():
-    modules = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__"}
-    assert modules == set(PHYSICS) | {"book", "examples", "widgets"}
-    assert (PACKAGE / "exercises" / "__init__.py").exists()
-    figures = {p.stem for p in (PACKAGE / "figures").glob("*.py")}
-    assert figures == {"__init__", "style", "diagrams", "ascent", "staging"}
+def top(name):
+    """The entry of ORDER a module belongs to: 'figures' for 'figures.ascent'."""
+    return name.partition(".")[0]
+
+
+def test_every_module_has_its_layer():
+    assert {top(name) for name in MODULES} == set(ORDER)
+    assert {n for n in MODULES if n.startswith("figures.")} == {
+        "figures.style", "figures.diagrams", "figures.ascent", "figures.staging"}
+
+
+def test_every_import_points_down():
+    upward = []
+    for importer, imported in sorted(arrows()):
+        if importer == "rocketlib" or top(importer) == top(imported):
+            continue  # the public API re-exports; a package's modules among themselves
+        if imported == "rocketlib" or RANK[top(imported)] > RANK[top(importer)]:
+            upward.append((top(importer), top(imported)))
+    assert sorted(set(upward)) == sorted(UPWARD_FOR_NOTEBOOKS), (
+        "an import points up (or a re-export for notebooks has gone: drop its entry)")
+
+
+def test_no_import_circle():
+    graph = {}
+    for importer, imported in arrows():
+        if (top(importer), top(imported)) not in UPWARD_FOR_NOTEBOOKS:
+            graph.setdefault(importer, set()).add(imported)
+    done, path = set(), []
+
+    def visit(node):
+        if node in path:
+            raise AssertionError("import circle: " + " -> ".join(path[path.index(node):]
+                                                                  + [node]))
+        if node in done:
+            return
+        path.append(node)
+        for nxt in sorted(graph.get(node, ())):
+            visit(nxt)
+        path.pop()
+        done.add(node)
+
+    for node in sorted(MODULES):
+        visit(node)
+
+
+def test_imports_are_found_inside_functions_too():
+    source = (
+        "import numpy as np\n"
+        "from rocketlib import _flight\n"
+        "from rocketlib.staging import Stage\n"
+        "def f():\n"
+        "    from rocketlib import book\n"
+        "    from . import style\n"
+    )
+    assert list(imports_in(source, "rocketlib.figures")) == [
+        "numpy", "rocketlib._flight", "rocketlib.staging", "rocketlib.book",
+        "rocketlib.figures.style"]
+
+
+@pytest.mark.parametrize("module", [*LAYERS["format"], *LAYERS["physics"], *LAYERS["data"]])
+def test_physics_and_data_never_draw(module):
+    for name in imports(MODULES[module]):
+        assert not name.startswith(GUI), f"rocketlib.{module} imports {name}"
 
 
 # Public functions of three or more inputs that are not keyword-only after the first:
@@ -52,8 +164,6 @@ NOT_YET_KEYWORD_ONLY = {"rkf45"}
 
 
 def test_three_or_more_inputs_are_keyword_only_after_the_first():
-    import inspect
-
     for name in rocketlib.__all__:
         obj = getattr(rocketlib, name)
         if not inspect.isfunction(obj) or name in NOT_YET_KEYWORD_ONLY:
