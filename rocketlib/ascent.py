@@ -29,7 +29,7 @@ from rocketlib import _flight
 from rocketlib._validation import (
     InfeasibleDesignError,
     require_in_interval,
-    require_positive,
+    require_nonnegative,
     require_real,
 )
 from rocketlib.constants import G0, R_EARTH
@@ -37,7 +37,7 @@ from rocketlib.orbits import MU_EARTH, OMEGA_EARTH
 from rocketlib.staging import checked_coasts, checked_stages
 from rocketlib.tables import fixed
 from rocketlib.thrust import exhaust_velocity
-from rocketlib.trajectory import TrajectoryResult
+from rocketlib.trajectory import TrajectoryResult, checked_turn
 
 _DEG = math.pi / 180
 
@@ -216,17 +216,10 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     (2, True)
     """
     stages = checked_stages(stages, flown=True)
-    payload_mass = require_real("payload_mass", payload_mass)
-    if payload_mass < 0:
-        raise ValueError(f"payload_mass must be >= 0, got {payload_mass}")
-    diameter = require_positive("diameter", diameter)
-    drag_coefficient = require_real("drag_coefficient", drag_coefficient)
-    if drag_coefficient < 0:
-        raise ValueError(f"drag_coefficient must be >= 0, got {drag_coefficient}")
-    pitchover_altitude = require_positive("pitchover_altitude", pitchover_altitude)
-    pitchover_angle_deg = require_in_interval(
-        "pitchover_angle_deg", pitchover_angle_deg, 0, 90, closed_high=True
-    )
+    payload_mass = require_nonnegative("payload_mass", payload_mass)
+    turn = checked_turn(diameter=diameter, drag_coefficient=drag_coefficient,
+                        pitchover_altitude=pitchover_altitude,
+                        pitchover_angle_deg=pitchover_angle_deg)
     coasts = checked_coasts(coast_times, len(stages) - 1)
     if launch_latitude_deg is None:
         omega = 0.0
@@ -236,7 +229,6 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
             raise ValueError(f"launch_latitude_deg must be in [-90, 90], got {launch_latitude_deg}")
         omega = OMEGA_EARTH * math.cos(launch_latitude_deg * _DEG)
 
-    drag_factor = _flight.drag_factor(diameter, drag_coefficient)
     m0 = payload_mass + math.fsum(s.loaded_mass for s in stages)
     liftoff_thrust = stages[0].engine()[0]
     if liftoff_thrust <= m0 * G0:
@@ -250,18 +242,18 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     for i, stage in enumerate(stages):
         if i and coasts[i - 1] > 0:
             phases.append(_flight.Phase(t_start=t, t_end=t + coasts[i - 1], m_start=m,
-                                        thrust=0.0, mdot=0.0, drag_factor=drag_factor,
+                                        thrust=0.0, mdot=0.0, drag_factor=turn.drag_factor,
                                         omega=omega))
             t += coasts[i - 1]
         thrust, mdot = stage.engine()
         t_bo = t + stage.propellant_mass / mdot
         burn_phase.append(len(phases))
         phases.append(_flight.Phase(t_start=t, t_end=t_bo, m_start=m, thrust=thrust,
-                                    mdot=mdot, drag_factor=drag_factor, omega=omega))
+                                    mdot=mdot, drag_factor=turn.drag_factor, omega=omega))
         ideal.append(exhaust_velocity(stage.isp) * math.log(m / (m - stage.propellant_mass)))
         t, m = t_bo, m - stage.propellant_mass - stage.empty_mass
 
-    flight = _flight.fly(tuple(phases), pitchover_altitude, pitchover_angle_deg * _DEG)
+    flight = _flight.fly(tuple(phases), turn.pitchover_altitude, turn.gamma0)
     t_end = flight.phase_ends[-1][0]
     t_pitch = flight.pitchover_time if flight.pitchover_time is not None else t_end
     flown = [i for i, p in enumerate(burn_phase) if p < len(flight.phase_ends)]

@@ -50,6 +50,7 @@ from rocketlib._validation import (
     real_values,
     require_greater,
     require_in_interval,
+    require_nonnegative,
     require_positive,
     require_real,
 )
@@ -262,28 +263,33 @@ class GravityTurnResult(TrajectoryResult):
 
 
 @dataclass(frozen=True)
-class _GravityTurn:
-    """A checked gravity-turn problem: the burn phase, h_p [m] and gamma_0 [rad]."""
+class Turn:
+    """What every gravity turn is given, checked: its drag, h_p [m] and gamma_0 [rad]."""
 
-    burn: _flight.Phase
+    drag_factor: float  # rho0 A C_D / 2 [kg/m]
     pitchover_altitude: float
     gamma0: float
 
 
-def _gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitchover_altitude,
-                  pitchover_angle_deg):
-    m0 = require_positive("m0", m0)
-    thrust = require_positive("thrust", thrust)
-    isp = require_positive("isp", isp)
-    mass_ratio = require_greater("mass_ratio", mass_ratio, 1)
+def checked_turn(*, diameter, drag_coefficient, pitchover_altitude, pitchover_angle_deg):
+    """The inputs :func:`simulate_gravity_turn` and :func:`rocketlib.simulate_ascent` share."""
     diameter = require_positive("diameter", diameter)
-    drag_coefficient = require_real("drag_coefficient", drag_coefficient)
-    if drag_coefficient < 0:
-        raise ValueError(f"drag_coefficient must be >= 0, got {drag_coefficient}")
+    drag_coefficient = require_nonnegative("drag_coefficient", drag_coefficient)
     pitchover_altitude = require_positive("pitchover_altitude", pitchover_altitude)
     pitchover_angle_deg = require_in_interval(
         "pitchover_angle_deg", pitchover_angle_deg, 0, 90, closed_high=True
     )
+    return Turn(_flight.drag_factor(diameter, drag_coefficient), pitchover_altitude,
+                pitchover_angle_deg * _DEG)
+
+
+def _gravity_turn(m0, thrust, isp, mass_ratio, **turn):
+    """Example 13.3's problem checked: its one burn phase, and the turn."""
+    m0 = require_positive("m0", m0)
+    thrust = require_positive("thrust", thrust)
+    isp = require_positive("isp", isp)
+    mass_ratio = require_greater("mass_ratio", mass_ratio, 1)
+    turn = checked_turn(**turn)
     thrust_to_weight = thrust / (m0 * G0)
     if thrust_to_weight <= 1:
         raise ValueError(
@@ -292,14 +298,12 @@ def _gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficient, pitch
         )
     mdot = thrust / (isp * G0)
     burn = _flight.Phase(t_start=0.0, t_end=(m0 - m0 / mass_ratio) / mdot, m_start=m0,
-                         thrust=thrust, mdot=mdot,
-                         drag_factor=_flight.drag_factor(diameter, drag_coefficient))
-    return _GravityTurn(burn, pitchover_altitude, pitchover_angle_deg * _DEG)
+                         thrust=thrust, mdot=mdot, drag_factor=turn.drag_factor)
+    return burn, turn
 
 
-def _simulate_rkf45(turn):
+def _simulate_rkf45(burn, turn):
     """The chapter's program: one right-hand side with the h <= h_p switch, rkf45."""
-    burn = turn.burn
     y0 = [0.0, turn.gamma0, 0.0, 0.0, 0.0, 0.0]
     rates = _flight.chapter_rates(burn, turn.pitchover_altitude, turn.gamma0)
     t, y = rkf45(rates, (0.0, burn.t_end), y0, stop=lambda t, y: y[3] < 0)
@@ -325,9 +329,9 @@ def _simulate_rkf45(turn):
     return GravityTurnResult(**fields, integrator="rkf45")
 
 
-def _simulate_adaptive(turn):
+def _simulate_adaptive(burn, turn):
     """The one burn phase flown by :func:`rocketlib._flight.fly`; events for pitchover, impact."""
-    phases = (turn.burn,)
+    phases = (burn,)
     flight = _flight.fly(phases, turn.pitchover_altitude, turn.gamma0)
     t_end = flight.phase_ends[-1][0]
     t_pitch = flight.pitchover_time if flight.pitchover_time is not None else t_end
@@ -408,12 +412,14 @@ def simulate_gravity_turn(
     >>> round(r.burnout_speed / 1e3, 2), round(r.drag_loss / 1e3, 2), round(r.gravity_loss / 1e3, 2)
     (5.74, 0.3, 1.41)
     """
-    turn = _gravity_turn(m0, thrust, isp, mass_ratio, diameter, drag_coefficient,
-                         pitchover_altitude, pitchover_angle_deg)
+    burn, turn = _gravity_turn(m0, thrust, isp, mass_ratio, diameter=diameter,
+                               drag_coefficient=drag_coefficient,
+                               pitchover_altitude=pitchover_altitude,
+                               pitchover_angle_deg=pitchover_angle_deg)
     if integrator == "adaptive":
-        return _simulate_adaptive(turn)
+        return _simulate_adaptive(burn, turn)
     if integrator == "rkf45":
-        return _simulate_rkf45(turn)
+        return _simulate_rkf45(burn, turn)
     raise ValueError(f"integrator must be 'adaptive' or 'rkf45', got {integrator!r}")
 
 
