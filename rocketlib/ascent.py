@@ -152,7 +152,8 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     The chapter's model of Example 13.3 (Eqs. 13.6-13.8 with the losses of 13.27), for
     several stages: stage 1 burns with everything above it; at its burnout its empty mass
     is dropped, the rest coasts ``coast_times[0]`` seconds (thrust off), stage 2 ignites,
-    and so on. Each stage has constant thrust and mass flow ``T / (Isp g0)`` (Eq. 13.20).
+    and so on. Each stage has a constant thrust and mass flow, tied by T = mdot Isp g0
+    (Eq. 13.20).
     The turn starts as in :func:`simulate_gravity_turn`: vertical to the pitchover
     altitude, then ``pitchover_angle_deg``. One drag coefficient and diameter serve the
     whole flight. With one stage and no rotation this is :func:`simulate_gravity_turn`,
@@ -172,8 +173,9 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     Parameters
     ----------
     stages : sequence of Stage
-        Firing order, stage 1 first; each with its ``thrust`` [N]. Stage 1 must out-pull
-        the liftoff weight; an upper stage may pull less than its weight.
+        Firing order, stage 1 first; each with its engine, a ``thrust`` [N] or an ``mdot``
+        [kg/s]. Stage 1 must out-pull the liftoff weight; an upper stage may pull less
+        than its weight.
     payload_mass : float
         Mass above the last stage, >= 0 [kg].
     diameter : float
@@ -201,10 +203,11 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     Raises
     ------
     ValueError
-        For impossible input, including a stage without thrust or a liftoff
+        For impossible input, including a stage without its engine or a liftoff
         thrust-to-weight <= 1.
     InfeasibleDesignError
-        When the path turns over so fast that the speed falls to zero in flight.
+        When the speed falls to zero in flight: the path turns over too fast, or a coast
+        lasts past the top of a climb.
 
     Examples
     --------

@@ -35,7 +35,8 @@ Optimal staging (Section 13.6)
 
 Stages of given masses
     For a vehicle whose stages are already sized, each :class:`Stage` with its
-    own propellant mass, empty mass and Isp, :func:`staged_delta_v` gives the
+    own propellant mass, empty mass and Isp (and, to be flown, its thrust or its
+    mass flow), :func:`staged_delta_v` gives the
     field-free speed ``sum_i c_i ln(m0)_i / mf)_i)`` with a given payload, and
     :func:`payload_for_delta_v` the payload that reaches a required delta-v
     (cf. Problem 13.2). :func:`payload_ratio` inverts Eq. (13.38) for one stage.
