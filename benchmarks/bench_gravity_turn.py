@@ -20,8 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from gravity_turn_reference import reference_gravity_turn  # noqa: E402
 
-from rocketlib import Stage, simulate_ascent, simulate_gravity_turn  # noqa: E402
-from rocketlib import trajectory as _trajectory  # noqa: E402
+from rocketlib import _flight, simulate_ascent, simulate_gravity_turn  # noqa: E402
 from rocketlib.examples import EXAMPLE_13_3  # noqa: E402
 
 EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
@@ -51,8 +50,9 @@ def medians_ms():
 def rate_calls(integrator):
     """Right-hand-side evaluations in one run, counted by wrapping the rate methods."""
     count = [0]
-    methods = [(_trajectory._Phase, "vertical_rates"), (_trajectory._Phase, "turn_rates"),
-               (_trajectory._Vehicle, "chapter_rates")]
+    # Both integrators evaluate the rates of a phase: the chapter's one right-hand side
+    # (_flight.chapter_rates) calls one of these two on every evaluation.
+    methods = [(_flight.Phase, "vertical_rates"), (_flight.Phase, "turn_rates")]
     originals = [getattr(cls, name) for cls, name in methods]
 
     def counted(function):
@@ -79,8 +79,7 @@ def max_relative_error(integrator, reference):
 def ascent_ms():
     """Median time of Example 13.3 flown as a one-stage simulate_ascent [ms]."""
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     times = []
     for _ in range(REPEATS):
         start = time.perf_counter()

@@ -14,6 +14,7 @@ Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets
 """
 
 from rocketlib._validation import InfeasibleDesignError
+from rocketlib.ascent import AscentResult, AscentStage, pitchover_angle_for_ascent, simulate_ascent
 from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
@@ -28,7 +29,6 @@ from rocketlib.orbits import (
 from rocketlib.performance import (
     RoundTripResult,
     SoundingRocketResult,
-    SoundingStage,
     StagedSoundingResult,
     burn_time,
     delta_v,
@@ -37,6 +37,7 @@ from rocketlib.performance import (
     sounding_rocket,
     staged_sounding_rocket,
 )
+from rocketlib.sizing import OrbitSizingResult, OrbitSizingStep, size_for_orbit
 from rocketlib.staging import (
     BurnoutSpeedRange,
     OptimalStagingResult,
@@ -63,20 +64,17 @@ from rocketlib.thrust import (
     thrust,
 )
 from rocketlib.trajectory import (
-    AscentResult,
-    AscentStage,
     GravityTurnResult,
-    OrbitSizingResult,
-    OrbitSizingStep,
+    TrajectoryResult,
     dynamic_pressure,
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
-    pitchover_angle_for_ascent,
-    simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
 )
+
+SoundingStage = Stage
+"""The stages of :func:`staged_sounding_rocket` under their former name: the one :class:`Stage`."""
 
 # Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
 # (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).
@@ -118,6 +116,7 @@ __all__ = [
     "SoundingStage",
     "Stage",
     "StagedSoundingResult",
+    "TrajectoryResult",
     "burn_time",
     "burnout_speed_range",
     "burnout_velocity_limit",

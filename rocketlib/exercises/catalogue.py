@@ -11,6 +11,7 @@ import math
 
 from scipy.optimize import brentq
 
+from rocketlib.ascent import pitchover_angle_for_ascent, simulate_ascent
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
     EXAMPLE_13_3,
@@ -32,8 +33,8 @@ from rocketlib.performance import (
     round_trip_vehicle,
     staged_sounding_rocket,
 )
+from rocketlib.sizing import size_for_orbit
 from rocketlib.staging import (
-    Stage,
     burnout_velocity_limit,
     optimal_staging,
     payload_for_delta_v,
@@ -45,10 +46,7 @@ from rocketlib.trajectory import (
     flight_path_angle_rate,
     gravity,
     pitchover_angle_for,
-    pitchover_angle_for_ascent,
-    simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
 )
 
 # Example 13.3's vehicle (the gravity-turn explorer of Fig. 13.3 starts with it).
@@ -612,8 +610,7 @@ def _eo_1():
 )
 def _eo_2():
     v = EXAMPLE_13_3
-    stage = Stage(propellant_mass=v.m0 * (1 - 1 / v.mass_ratio), empty_mass=v.m0 / v.mass_ratio,
-                  isp=v.isp, thrust=v.thrust)
+    stage = v.as_stage()
     gamma0 = pitchover_angle_for_ascent([stage], payload_mass=0.0, diameter=v.diameter)
     r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
     return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}
