@@ -73,9 +73,6 @@ from rocketlib.trajectory import (
     simulate_gravity_turn,
 )
 
-SoundingStage = Stage
-"""The stages of :func:`staged_sounding_rocket` under their former name: the one :class:`Stage`."""
-
 # Submodules loaded on first use, so that ``import rocketlib`` stays light: the exercises
 # (``rocketlib.exercises.check``) and the chapter's data sets (``rocketlib.examples``).
 _LAZY_SUBMODULES = ("examples", "exercises")
@@ -113,7 +110,6 @@ __all__ = [
     "RestrictedStagingResult",
     "RoundTripResult",
     "SoundingRocketResult",
-    "SoundingStage",
     "Stage",
     "StagedSoundingResult",
     "TrajectoryResult",

@@ -519,12 +519,6 @@ def test_stage_takes_its_thrust_or_its_mass_flow_not_both():
     assert Stage(propellant_mass=100.0, empty_mass=20.0, isp=250.0).engine() is None
 
 
-def test_sounding_stage_is_the_one_stage():
-    import rocketlib
-
-    assert rocketlib.SoundingStage is Stage
-
-
 def test_a_stage_given_by_its_thrust_flies_the_same():
     by_thrust = [dataclasses.replace(s, mdot=None, thrust=s.mdot * s.isp * G0) for s in TWO_STAGE]
     ours = staged_sounding_rocket(by_thrust, payload_mass=0.0, coast_times=[3.0])
