@@ -133,7 +133,7 @@ test-pdf: pdf pdf-student
 	$(BIN)/python -m pytest tests/pdf
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/bench_gravity_turn.py
+	PYTHONPATH=tests $(BIN)/python benchmarks/bench_gravity_turn.py
 	$(BIN)/python benchmarks/bench_widgets.py
 
 # The live book, slower than `make test` (which clicks Fig. 13.3 only): all three live

@@ -8,20 +8,17 @@ live book, under Pyodide, each Python-level call costs several times more than h
 
 The reference is Newton's law integrated in Cartesian coordinates at rtol 1e-12
 (tests/gravity_turn_reference.py), independent of rocketlib's path equations.
-Run with ``make bench``; the numbers go into the issue notes, not into tests.
+Run with ``make bench`` (which puts tests/ on ``PYTHONPATH`` for the reference); the numbers
+go into the issue notes, not into tests.
 """
 
 import statistics
-import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from gravity_turn_reference import reference_gravity_turn
 
-from gravity_turn_reference import reference_gravity_turn  # noqa: E402
-
-from rocketlib import _flight, simulate_ascent, simulate_gravity_turn  # noqa: E402
-from rocketlib.examples import EXAMPLE_13_3  # noqa: E402
+from rocketlib import _flight, simulate_ascent, simulate_gravity_turn
+from rocketlib.examples import EXAMPLE_13_3
 
 EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
 KEYS = ("burnout_speed", "burnout_gamma_deg", "burnout_altitude", "burnout_downrange",

@@ -7,18 +7,14 @@ skipped without it; they tamper with copies in a temporary folder, never with th
 import hashlib
 import json
 import shutil
-import sys
 import zipfile
-from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
 
 pytest.importorskip("sphinx")  # the extension is build-time code (not in Pyodide)
 pytest.importorskip("nbformat")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
-
-import live  # noqa: E402
+import live  # noqa: E402  (book/_ext: pytest's pythonpath, pyproject.toml)
 from live import notebooks, runtime  # noqa: E402
 
 CACHE = runtime.CACHE

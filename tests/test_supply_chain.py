@@ -18,9 +18,7 @@ from types import SimpleNamespace
 import pytest
 
 pytest.importorskip("sphinx")  # build-time code and the build's own environment (not Pyodide)
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
-
-from live import notices, runtime  # noqa: E402
+from live import notices, runtime  # noqa: E402  (book/_ext: pytest's pythonpath, pyproject.toml)
 
 ROOT = Path(__file__).resolve().parents[1]
 LOCK = ROOT / "requirements.lock"

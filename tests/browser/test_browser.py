@@ -27,7 +27,6 @@ import http.server
 import json
 import os
 import re
-import sys
 import threading
 import urllib.error
 import urllib.request
@@ -37,6 +36,7 @@ from urllib.parse import unquote, urldefrag, urljoin
 
 import pytest
 from bs4 import BeautifulSoup
+from print_pdf import WAIT_UNTIL_RENDERED  # MathJax, fonts, images: as printed
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
@@ -44,9 +44,6 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
 
 from rocketlib.figures import _SMALL_SIZE, DPI
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_ext"))
-from print_pdf import WAIT_UNTIL_RENDERED  # noqa: E402  (MathJax, fonts, images: as printed)
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"

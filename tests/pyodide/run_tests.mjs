@@ -24,10 +24,9 @@ pyodide.FS.mount(pyodide.FS.filesystems.NODEFS, { root: repo }, "/repo");
 console.log(`pyodide ${pyodide.version} ready in ${((Date.now() - started) / 1000).toFixed(1)} s`);
 pyodide.globals.set("pytest_args", pyodide.toPy(args));
 const code = await pyodide.runPythonAsync(`
-import os, sys
+import os
 os.environ["MPLBACKEND"] = "Agg"
-os.chdir("/repo")
-sys.path.insert(0, "/repo")
+os.chdir("/repo")  # pyproject.toml's pythonpath puts the tree's rocketlib first
 import pytest
 int(pytest.main(["-p", "no:cacheprovider", "-p", "no:faulthandler", "--capture=sys", *pytest_args]))
 `);
