@@ -39,9 +39,11 @@ sphinx:
   local_extensions:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
-    unique_scripts: book/_ext  # Sphinx 7.4 writes some inline scripts twice: a console error
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
-    single_page: book/_ext  # `make pdf`: the single-page build renders what the HTML one does
+    # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
+    # upstream issue and when it can go
+    unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
+    single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true

@@ -1,15 +1,19 @@
-"""Write each inline <script> of a page once: a workaround for a Sphinx 7.4 bug.
+"""Write each inline <script> of a page once.
 
-An inline script added after the HTML builder has started, like sphinx-thebe's
+Fixes: an inline script added after the HTML builder has started, like sphinx-thebe's
 ``const THEBE_JS_URL = ...``, is registered once with the file name ``None`` and once with
 ``""``, so Sphinx 7.4 writes it twice and the browser reports the second ``const`` as a
-SyntaxError on every page.
+SyntaxError on every page (a console error in tests/browser). This keeps the first of each
+script that has the same file name, priority and attributes.
 
-Upstream: sphinx-doc/sphinx#13402 ("Ensure inline <script/> tags are written exactly
-once"), fixed in Sphinx 8.2.2 (released 2025-03-02). Jupyter Book 1.x cannot use it: it
-requires ``sphinx~=7.0`` (and myst-parser 3 ``sphinx<8``), so the book runs Sphinx 7.4.7
-(requirements.lock). Delete this extension, and its line in _config.yml, once the book builds
-with Sphinx >= 8.2.2.
+Upstream: sphinx-doc/sphinx#13402 ("Replace ``None`` filename with ``''`` in
+``Sphinx.add_js_file()``"; its changelog entry: "Ensure inline <script/> tags are written
+exactly once"), merged and released in Sphinx 8.2.2 (2025-03-02). Jupyter Book 1.x cannot
+use it: it requires ``sphinx~=7.0`` (and myst-parser 3 ``sphinx<8``), so the book runs Sphinx
+7.4.7 (requirements.lock).
+
+Remove when: the book builds with Sphinx >= 8.2.2; delete this file and its line in
+_config.yml.
 """
 
 
