@@ -38,7 +38,7 @@ book: $(STAMP)
 
 # The same book with every solution removed (sphinx-exercise's hide_solutions).
 book-student: $(STAMP)
-	$(BIN)/python book/_ext/student_edition.py $(STUDENT_HTML)
+	$(BIN)/python tools/student_edition.py $(STUDENT_HTML)
 
 # In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
 test: $(STAMP) lint prose unit nbval check-book check-student browser
@@ -124,7 +124,7 @@ pdf: $(STAMP)
 		--open-solutions --edition "Instructor's edition, with solutions"
 
 pdf-student: $(STAMP)
-	$(BIN)/python book/_ext/student_edition.py _build/singlehtml-student --builder singlehtml
+	$(BIN)/python tools/student_edition.py _build/singlehtml-student --builder singlehtml
 	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml-student \
 		$(PDF)/rocket-vehicle-dynamics-student.pdf --edition "Student edition"
 

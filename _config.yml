@@ -38,12 +38,12 @@ sphinx:
     - sphinx-mathjax-offline  # MathJax 3 copied into _build/html/_static/mathjax: no CDN
   local_extensions:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
-    student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
     # upstream issue and when it can go
     unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
+    gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true
