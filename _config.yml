@@ -48,12 +48,13 @@ sphinx:
   config:
     numfig: true
     suppress_warnings: []
-    html_static_path: [book/_static]
+    html_static_path: [book/_static, book/_ext/patches/static]
     html_css_files: [book.css, [print.css, {media: print}]]
-    # Accessibility and narrow-screen fixes (book/_static/book.js explains them); two of
-    # pydata-sphinx-theme's header buttons are overridden in book/_templates.
-    html_js_files: [[book.js, {defer: defer}]]
-    templates_path: [book/_templates]
+    # book.js: figures legible on a phone; hidden-cell-label.js (book/_ext/patches/static):
+    # the patch that names myst-nb's hidden-cell toggles by their text, for screen readers
+    html_js_files: [[book.js, {defer: defer}], [hidden-cell-label.js, {defer: defer}]]
+    # Two of pydata-sphinx-theme's header buttons overridden, for screen readers: patches
+    templates_path: [book/_ext/patches/templates]
     # pydata-sphinx-theme 0.17 puts back a top bar holding a second search button, which
     # sphinx-book-theme leaves out (it has one in the sidebar)
     html_theme_options: {navbar_persistent: []}

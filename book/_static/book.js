@@ -1,26 +1,16 @@
-/* Small fixes to the pages as built, for screen readers and narrow screens.
+/* Figures keep a legible size on a phone.
  *
- * Accessibility fixes to the theme's own markup live here and in book/_templates/ (one
- * overridden template per theme component); tests/browser runs axe-core on every page.
- *
- * 1. myst-nb labels the toggle of every hidden code cell "Toggle hidden content" while it
- *    shows "Show code cell source": a spoken name that differs from the visible one
- *    (axe-core: label-content-name-mismatch). Without the label, the visible text names it.
- * 2. Figures keep a legible size on a phone. The figures' smallest text is 9 pt at 100 dpi,
- *    12.5 px at their own size (rocketlib.figures); a figure is never shown below
- *    9 / 12.5 = 72 % of that, and where the column is narrower it scrolls sideways inside
- *    its own box, with a line under it that says so (book.css, .legible-scroll).
+ * The figures' smallest text is 9 pt at 100 dpi, 12.5 px at their own size
+ * (rocketlib.figures); a figure is never shown below 9 / 12.5 = 72 % of that, and where the
+ * column is narrower it scrolls sideways inside its own box, with a line under it that says
+ * so (book.css, .legible-scroll). Fixes to the theme's and myst-nb's own markup are patches:
+ * book/_ext/patches/.
  */
 (function () {
   "use strict";
 
   var SMALLEST_TEXT_PX = 12.5; // 9 pt at 100 dpi, the figures' smallest text
   var LEGIBLE_TEXT_PX = 9;
-
-  function nameTogglesByTheirText() {
-    document.querySelectorAll('summary[aria-label="Toggle hidden content"]').forEach(
-      function (summary) { summary.removeAttribute("aria-label"); });
-  }
 
   function keepLegible(img) {
     if (!img.naturalWidth) return;
@@ -71,11 +61,6 @@
     });
   }
 
-  function run() {
-    nameTogglesByTheirText();
-    legibleFigures();
-  }
-
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", run);
-  else run();
+  if (document.readyState !== "loading") legibleFigures();
+  else document.addEventListener("DOMContentLoaded", legibleFigures);
 })();
