@@ -55,11 +55,26 @@ sphinx:
     html_js_files: [[book.js, {defer: defer}], [hidden-cell-label.js, {defer: defer}]]
     # Two of pydata-sphinx-theme's header buttons overridden, for screen readers: patches
     templates_path: [book/_ext/patches/templates]
-    # pydata-sphinx-theme 0.17 puts back a top bar holding a second search button, which
-    # sphinx-book-theme leaves out (it has one in the sidebar)
+    # Two settings below are patches too, each headed like the files in book/_ext/patches.
+    #
+    # Fixes: pydata-sphinx-theme 0.17 sets navbar_persistent to its search button whenever
+    # the book does not set it, over sphinx-book-theme's empty default, so every page gets
+    # back a top bar holding a second search button (the sidebar has one).
+    # Upstream: executablebooks/sphinx-book-theme#986 ("Mostly empty navbar displayed by
+    # default (with only a duplicate of the search bar in it)"), open; its fix,
+    # executablebooks/sphinx-book-theme#987, is open too.
+    # Remove when: a sphinx-book-theme release shows no top bar unless asked (#987); drop
+    # the setting and look at a page.
     html_theme_options: {navbar_persistent: []}
-    # A first visit (nothing stored yet) follows the reader's system light/dark setting;
-    # without this the theme logs "Got invalid theme mode" as a console error.
+    # Fixes: on a first visit (nothing stored yet) pydata-sphinx-theme sets the page's mode
+    # to default_mode, an empty string unless the book sets it, and then logs "Got invalid
+    # theme mode: . Resetting to auto." as a console error, which tests/browser allows on no
+    # page. With auto, a first visit follows the reader's system light/dark setting.
+    # Upstream: pydata/pydata-sphinx-theme#1635 ("Arriving on certain pages sometimes
+    # triggers the light theme"), the same message, closed in 2024 as fixed; yet layout.html
+    # still falls back to the empty default_mode in 0.17.1 and on main (fe3f573).
+    # Remove when: the theme's own default_mode is "auto" (or it accepts an empty one); drop
+    # the setting and let tests/browser check the console of a first visit.
     html_context: {default_mode: auto}
     # Every solution starts collapsed, with or without `:class: dropdown`.
     togglebutton_selector: ".toggle, .admonition.dropdown, div.solution"
