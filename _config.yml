@@ -40,7 +40,7 @@ sphinx:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
-    # upstream issue and when it can go
+    # upstream issue and when it can go (tests/test_patches.py checks)
     unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
@@ -55,7 +55,8 @@ sphinx:
     html_js_files: [[book.js, {defer: defer}], [hidden-cell-label.js, {defer: defer}]]
     # Two of pydata-sphinx-theme's header buttons overridden, for screen readers: patches
     templates_path: [book/_ext/patches/templates]
-    # Two settings below are patches too, each headed like the files in book/_ext/patches.
+    # Two settings below are patches too, headed like the files in book/_ext/patches (and
+    # checked alike).
     #
     # Fixes: pydata-sphinx-theme 0.17 sets navbar_persistent to its search button whenever
     # the book does not set it, over sphinx-book-theme's empty default, so every page gets
