@@ -2,7 +2,7 @@
 
 Run from the repository root after a single-page build (``make pdf``, ``make pdf-student``)::
 
-    python book/_ext/print_pdf.py SINGLEHTML_DIR OUTPUT.pdf [--open-solutions]
+    python tools/print_pdf.py SINGLEHTML_DIR OUTPUT.pdf [--open-solutions]
 
 It serves SINGLEHTML_DIR on 127.0.0.1, opens its index.html in headless Chromium through
 chromedriver, waits until MathJax has typeset every equation and every image has loaded,

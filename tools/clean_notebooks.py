@@ -8,8 +8,8 @@ the outputs, which this leaves untouched.
 
 Usage (from the project root)::
 
-    python book/_ext/clean_notebooks.py            # clean every notebook in book/
-    python book/_ext/clean_notebooks.py --check    # exit 1 if any notebook needs it
+    python tools/clean_notebooks.py            # clean every notebook in book/
+    python tools/clean_notebooks.py --check    # exit 1 if any notebook needs it
 
 ``make clean-notebooks`` runs the first; ``make lint`` runs the check.
 """
