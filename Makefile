@@ -77,7 +77,7 @@ live-runtime: $(STAMP)
 
 unit: $(STAMP) live-runtime
 	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
-	$(BIN)/python -m pytest --doctest-modules rocketlib -p no:randomly -q
+	$(BIN)/python -m pytest --doctest-modules rocketlib -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
 # (image outputs are not compared: figures are cell outputs, never glued).
@@ -86,7 +86,7 @@ ifeq ($(strip $(NOTEBOOKS)),)
 	@echo "nbval: no notebooks in book/ yet, nothing to validate"
 else
 	$(BIN)/python -m pytest --nbval --nbval-current-env \
-		--nbval-sanitize-with tests/nbval_sanitize.cfg -p no:randomly $(NOTEBOOKS)
+		--nbval-sanitize-with tests/nbval_sanitize.cfg $(NOTEBOOKS)
 endif
 
 check-book: book
