@@ -6,8 +6,8 @@
  * tests/browser runs on every page: label-content-name-mismatch). This removes the label;
  * the visible text then names the toggle.
  *
- * Upstream: none: not reported to executablebooks/MyST-NB (its tracker has no issue on
- * it); its main branch (1affb26, after v1.4.0) still writes the label
+ * Upstream: none: not reported (no issue on it found in executablebooks/MyST-NB's
+ * tracker); its main branch (1affb26, after v1.4.0) still writes the label
  * (visit_HideCellInput in myst_nb/sphinx_.py).
  *
  * Remove when: the myst-nb the book runs writes that <summary> without an aria-label (or
