@@ -60,7 +60,8 @@ sphinx:
     #
     # Fixes: pydata-sphinx-theme 0.17 sets navbar_persistent to its search button whenever
     # the book does not set it, over sphinx-book-theme's empty default, so every page gets
-    # back a top bar holding a second search button (the sidebar has one).
+    # back a top bar (#pst-header) holding a second search button (the sidebar has one) and
+    # a second sidebar toggle; with the setting that bar is empty.
     # Upstream: executablebooks/sphinx-book-theme#986 ("Mostly empty navbar displayed by
     # default (with only a duplicate of the search bar in it)"), open; its fix,
     # executablebooks/sphinx-book-theme#987, is open too.
