@@ -14,7 +14,8 @@ import re
 from pathlib import Path
 
 import pytest
-import yaml
+
+yaml = pytest.importorskip("yaml")  # the build's configuration (PyYAML is not in Pyodide)
 
 ROOT = Path(__file__).resolve().parents[1]
 PATCHES = ROOT / "book" / "_ext" / "patches"
