@@ -3,7 +3,8 @@
 The physics modules never import this module; it sits on top of them, like the
 figures and widgets. Gluing uses myst-nb (installed with the book's
 dependencies), imported only when a glue helper is called; where it is absent
-(plain Jupyter, JupyterLite) the helpers check their input and glue nothing.
+(plain Jupyter, JupyterLite) the helpers check their input and glue nothing. The
+book calls them in cells it removes from the pages and the reader notebooks.
 
 Examples
 --------
@@ -30,9 +31,9 @@ __all__ = ["display_math", "glue_exercises", "glue_numbers", "printed_vs_ours", 
 def rounded(value, digits=10):
     """``value`` rounded to ``digits`` significant digits, as a float.
 
-    For numbers glued into the book's prose: more digits than any text shows,
-    and the same stored output on every machine, whatever the last bits of the
-    floating-point arithmetic there.
+    Ten significant digits still carry the last bits of the floating-point
+    arithmetic, which differ between machines (0.5747570394 here, ...393 there):
+    glue numbers with :func:`glue_numbers`, at the decimals their text shows.
 
     Parameters
     ----------
@@ -62,39 +63,47 @@ def _real(name, value):
     return float(value)
 
 
-def glue_numbers(**values):
-    """Glue several numbers for the page's prose in one call, each through :func:`rounded`.
+def glue_numbers(*, digits, **values):
+    """Glue numbers for the page's prose, each rounded to the decimals its text shows.
 
-    ``glue_numbers(v_bo_kms=r.burnout_speed / 1e3, h_bo_km=r.burnout_altitude / 1e3)``
-    does what ``glue("v_bo_kms", rounded(...), display=False)`` did once per name;
-    the page's text then shows each with a ``glue:text`` role and a format, e.g.
-    ``v_bo_kms:.3f``.
+    ``glue_numbers(digits=3, v_bo_kms=r.burnout_speed / 1e3)`` glues 5.737 for a text
+    that shows ``{glue:text}`v_bo_kms:.3f```: the glued value is what the reader reads,
+    and the stored output is the same on every machine, whatever the last bits of the
+    floating-point arithmetic there. Values shown at different precisions go in
+    separate calls.
 
     Parameters
     ----------
+    digits : int
+        Decimals kept, those of the text's format (``.3f`` -> 3, ``,.0f`` -> 0).
     **values : float
         Glue name -> number (numpy scalars and 0-d arrays too).
-
-    Returns
-    -------
-    dict
-        The names and the rounded values glued (or, without myst-nb, that would
-        have been), in the order given.
 
     Raises
     ------
     ValueError
-        If no value is given, or one is not a single real number (a string, a
-        sequence, a boolean); nothing is glued then.
+        If no value is given, ``digits`` is not an integer, or a value is not a
+        single real number (a string, a sequence, a boolean); nothing is glued then.
+
+    Examples
+    --------
+    Outside the book's build (no myst-nb) nothing is glued, but the input is checked:
+
+    >>> glue_numbers(digits=3, v_bo_kms="5.737")
+    Traceback (most recent call last):
+    ...
+    ValueError: v_bo_kms must be a real number (one value, not a sequence or text), got '5.737'
     """
     if not values:
         raise ValueError("glue_numbers needs at least one name=value, got none")
-    glued = {name: rounded(_real(name, value)) for name, value in values.items()}
+    if isinstance(digits, bool) or not isinstance(digits, numbers.Integral):
+        raise ValueError(f"digits must be an integer (decimals shown), got {digits!r}")
+    glued = {name: round(_real(name, value), int(digits)) + 0.0
+             for name, value in values.items()}
     glue = _glue()
     if glue is not None:
         for name, value in glued.items():
             glue(name, value, display=False)
-    return glued
 
 
 def display_math(latex):

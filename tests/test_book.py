@@ -18,23 +18,34 @@ def glued(monkeypatch):
     return calls
 
 
-def test_glue_numbers_glues_each_value_rounded_and_hidden(glued):
-    out = book.glue_numbers(v_bo_kms=5.7367123456789, n=np.float64(7.0), h=np.array(1.5))
-    assert glued == [("v_bo_kms", 5.736712346, False), ("n", 7.0, False), ("h", 1.5, False)]
-    assert out == {"v_bo_kms": 5.736712346, "n": 7.0, "h": 1.5}
+def test_glue_numbers_glues_each_value_at_the_decimals_shown_and_hidden(glued):
+    assert book.glue_numbers(digits=3, v_bo_kms=5.7367123456789, n=np.float64(7.0),
+                             h=np.array(1.5), tiny=-1e-9) is None
+    assert glued == [("v_bo_kms", 5.737, False), ("n", 7.0, False), ("h", 1.5, False),
+                     ("tiny", 0.0, False)]
     assert all(type(v) is float for _, v, _ in glued)
+    assert str(glued[-1][1]) == "0.0"  # never "-0.0"
 
 
 @pytest.mark.parametrize("bad", ["5.7", [1.0, 2.0], True, None])
 def test_glue_numbers_rejects_anything_but_one_number_and_glues_nothing(glued, bad):
     with pytest.raises(ValueError, match="x must be a real number"):
-        book.glue_numbers(ok=1.0, x=bad)
+        book.glue_numbers(digits=1, ok=1.0, x=bad)
     assert glued == []
 
 
-def test_glue_numbers_needs_a_value():
+@pytest.mark.parametrize("digits", [1.5, "3", True])
+def test_glue_numbers_needs_whole_decimals(glued, digits):
+    with pytest.raises(ValueError, match="digits must be an integer"):
+        book.glue_numbers(digits=digits, x=1.0)
+    assert glued == []
+
+
+def test_glue_numbers_needs_a_value_and_its_decimals():
     with pytest.raises(ValueError, match="at least one"):
-        book.glue_numbers()
+        book.glue_numbers(digits=1)
+    with pytest.raises(TypeError):
+        book.glue_numbers(x=1.0)
 
 
 def test_printed_vs_ours_takes_printed_values_with_their_last_digit():
@@ -68,7 +79,7 @@ def test_without_myst_nb_nothing_is_glued_but_input_is_still_checked(monkeypatch
     import sys
 
     monkeypatch.setitem(sys.modules, "myst_nb", None)  # import myst_nb -> ImportError
-    assert book.glue_numbers(x=2.5) == {"x": 2.5}
+    assert book.glue_numbers(digits=1, x=2.5) is None
     with pytest.raises(ValueError, match="x must be a real number"):
-        book.glue_numbers(x="2.5")
+        book.glue_numbers(digits=1, x="2.5")
     assert book.glue_exercises("13.3") == ("E13.3.1", "E13.3.2", "E13.3.3")
