@@ -39,12 +39,13 @@ def _glued(nb):
 
 
 def _shown(nb):
-    """Glue name -> every format spec it is shown with in the notebook's markdown."""
+    """Glue name -> every format spec it is shown with in the markdown and figure captions."""
     specs = {}
     for cell in nb["cells"]:
-        if cell["cell_type"] == "markdown":
-            for m in GLUE_TEXT.finditer(_text(cell["source"])):
-                specs.setdefault(m["name"], set()).add(m["spec"] or "")
+        caption = cell["metadata"].get("mystnb", {}).get("figure", {}).get("caption", "")
+        text = _text(cell["source"]) if cell["cell_type"] == "markdown" else caption
+        for m in GLUE_TEXT.finditer(text):
+            specs.setdefault(m["name"], set()).add(m["spec"] or "")
     return specs
 
 
