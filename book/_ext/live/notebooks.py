@@ -14,7 +14,9 @@ module turns an executed notebook into one that a reader can open anywhere:
   to ``{solution-end}``, code cells included) with everything between them.
 
 Code cells keep their outputs from the book's own execution; cells tagged
-``remove-cell`` are dropped.
+``remove-cell`` are dropped. Those hold only the glue calls that feed the book's
+prose, so a reader notebook has no build plumbing and runs top to bottom without
+them (tests/book/test_reader_notebooks.py runs every one).
 """
 
 from __future__ import annotations
@@ -193,14 +195,6 @@ def _drop_solutions(cells):
     return kept
 
 
-# Outside the book's build there is no myst-nb: glued values are only for the book's pages.
-_GLUE_IMPORT = re.compile(r"^from myst_nb import glue\s*$", re.M)
-_TOLERANT_GLUE_IMPORT = (
-    "try:\n    from myst_nb import glue\n"
-    "except ImportError:  # outside the book's build glued values are not needed\n"
-    "    def glue(name, value, display=True):\n        return None")
-
-
 def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
                     titles: dict | None = None) -> dict:
     """The reader's version of one executed book notebook (a new dict).
@@ -224,7 +218,6 @@ def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
             cell["outputs"] = [o for o in cell.get("outputs", [])
                                if "scrapbook" not in o.get("metadata", {})]
             cell["metadata"].pop("execution", None)
-            cell["source"] = _GLUE_IMPORT.sub(_TOLERANT_GLUE_IMPORT, "".join(cell["source"]))
         cell.get("metadata", {}).pop("mystnb", None)
     nb["cells"] = [c for c in cells if c["cell_type"] != "markdown" or c["source"].strip()]
     nb["metadata"].pop("widgets", None)

@@ -1,0 +1,104 @@
+"""Every notebook a reader takes home runs top to bottom, and opens on physics.
+
+The download buttons of the HTML, JupyterLite and `make lab` serve the reader notebooks that
+`make book` writes to _build/notebooks/ (every cell but those the build removes); the student
+edition's, without any solution, are in _build/student/notebooks/. Each is run here as a
+student runs it, top to bottom (Run All), in CPython with this environment's kernel
+(rocketlib installed), in a temporary folder outside the repository, two at a time. A
+student notebook whose code cells are those of its reader notebook is run once for both.
+
+Run by `make test` (`make check-student`) after `make book` and `make book-student`.
+"""
+
+import ast
+import json
+import re
+import shutil
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+READER = ROOT / "_build" / "notebooks"
+STUDENT = ROOT / "_build" / "student" / "notebooks"
+EDITIONS = {"reader": READER, "student": STUDENT}
+NOTEBOOKS = [(edition, path) for edition, folder in EDITIONS.items()
+             for path in sorted(folder.glob("*.ipynb"))]
+TIMEOUT = 600  # s, per cell
+WORKERS = 2  # the machines that run this have two cores
+
+
+def _code(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    return [("".join(c["source"])) for c in nb["cells"] if c["cell_type"] == "code"]
+
+
+def _run(path, folder):
+    """Execute the notebook at ``path`` in ``folder``: (seconds, error text or None)."""
+    shutil.copy2(path, folder / path.name)
+    started = time.perf_counter()
+    done = subprocess.run(
+        [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
+         "--ExecutePreprocessor.kernel_name=python3",
+         f"--ExecutePreprocessor.timeout={TIMEOUT}", "--output", f"run-{path.name}",
+         path.name], cwd=folder, capture_output=True, text=True)
+    error = None if done.returncode == 0 else done.stderr[-3000:]
+    return time.perf_counter() - started, error
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """(edition, name) -> (seconds, error), each distinct notebook run once."""
+    if not NOTEBOOKS:
+        pytest.fail(f"no reader notebooks in {READER} or {STUDENT}: run `make book book-student`")
+    distinct, same_as = {}, {}
+    for edition, path in NOTEBOOKS:
+        key = tuple(_code(path))
+        if key in distinct:
+            same_as[(edition, path.name)] = distinct[key][0]
+        else:
+            distinct[key] = ((edition, path.name), path)
+    started = time.perf_counter()
+    with ThreadPoolExecutor(WORKERS) as pool:
+        futures = {ident: pool.submit(_run, path, tmp_path_factory.mktemp(ident[0]))
+                   for ident, path in distinct.values()}
+        results = {ident: future.result() for ident, future in futures.items()}
+    results |= {ident: results[first] for ident, first in same_as.items()}
+    print(f"\n{len(distinct)} distinct notebooks of {len(NOTEBOOKS)} run in "
+          f"{time.perf_counter() - started:.0f} s with {WORKERS} workers: "
+          + ", ".join(f"{edition}/{name} {s:.0f} s" for (edition, name), (s, _) in
+                      sorted(results.items()) if (edition, name) not in same_as))
+    return results
+
+
+@pytest.mark.parametrize(("edition", "path"), NOTEBOOKS,
+                         ids=[f"{edition}-{path.stem}" for edition, path in NOTEBOOKS])
+def test_the_notebook_runs_top_to_bottom(runs, edition, path):
+    seconds, error = runs[(edition, path.name)]
+    assert error is None, f"{edition} notebook {path.name} stops on Run All:\n{error}"
+
+
+def _imports(source):
+    modules = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom):
+            modules.add(node.module)
+        elif isinstance(node, ast.Import):
+            modules |= {alias.name for alias in node.names}
+    return modules
+
+
+@pytest.mark.parametrize(("edition", "path"), NOTEBOOKS,
+                         ids=[f"{edition}-{path.stem}" for edition, path in NOTEBOOKS])
+def test_the_notebook_opens_on_rocketlib_without_build_plumbing(edition, path):
+    code = _code(path)
+    assert code, f"{path.name} has no code"
+    assert any(m.split(".")[0] == "rocketlib" for m in _imports(code[0])), (
+        f"{edition} {path.name} does not open on rocketlib: {code[0][:300]}")
+    plumbing = [source for source in code
+                if "myst_nb" in source or re.search(r"\bglue\w*", source)]
+    assert not plumbing, f"{edition} {path.name} shows the build's glue: {plumbing[0][:300]}"
