@@ -4,8 +4,12 @@ The supply-chain tests use the verified cache that `make book` fills (.cache/liv
 skipped without it; they tamper with copies in a temporary folder, never with the cache.
 """
 
+import ast
+import asyncio
 import hashlib
+import inspect
 import json
+import re
 import shutil
 import sys
 import zipfile
@@ -19,7 +23,7 @@ pytest.importorskip("nbformat")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
 
 import live  # noqa: E402
-from live import notebooks, runtime  # noqa: E402
+from live import lite, notebooks, runtime  # noqa: E402
 
 CACHE = runtime.CACHE
 LOCK = CACHE / "core" / "pyodide-lock.json"
@@ -124,6 +128,35 @@ def test_student_notebook_drops_gated_and_plain_solutions():
     assert "42" not in student_text and "Secret" not in student_text
     assert "check('E1', 1.0)" in student_text and "After the solution." in student_text
     assert "Kept." in student_text
+
+
+WHEEL = "rocketlib-0.1.0-py3-none-any.whl"
+
+
+def test_jupyterlite_setup_cell_installs_only_the_books_wheel_and_only_in_pyodide():
+    source = lite.setup_cell(WHEEL)["source"]
+    # the exact wheel from the book's own site, never a name that PyPI could answer
+    assert f'piplite.install(f"{{book}}/_static/live/wheels/{WHEEL}")' in source
+    assert not re.search(r"pip install\s+-?\S*\s*rocketlib\b", source)
+    assert 'if sys.platform == "emscripten":' in source
+    # in CPython (plain Jupyter, Colab) the cell runs, and does nothing
+    namespace = {}
+    code = compile(source, "<setup>", "exec", flags=ast.PyCF_ALLOW_TOP_LEVEL_AWAIT)
+    result = eval(code, namespace)
+    if inspect.iscoroutine(result):
+        asyncio.run(result)
+    assert "piplite" not in namespace and "book" not in namespace
+
+
+def test_the_version_of_a_notebook_follows_its_cells_only():
+    nb = _nb(_md("# Title", 0), _code("x = 1", 1))
+    same = json.loads(json.dumps(nb))
+    same["cells"][1]["outputs"] = [{"output_type": "stream", "name": "stdout", "text": "1\n"}]
+    same["metadata"]["book_version"] = "whatever"
+    changed = json.loads(json.dumps(nb))
+    changed["cells"][1]["source"] = "x = 2"
+    assert lite.version(nb) == lite.version(same) != lite.version(changed)
+    assert re.fullmatch(r"[0-9a-f]{16}", lite.version(nb))
 
 
 def _app(live_ok_fetch):

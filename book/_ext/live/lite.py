@@ -2,12 +2,21 @@
 
 ``build_lite`` runs ``jupyter lite build`` (jupyterlite-core with the Pyodide kernel)
 into ``<outdir>/_lite``. Its contents are the reader notebooks, each with a first cell
-that installs rocketlib into the browser's Python from the book's own site; its
-kernel takes Pyodide from the verified runtime in ``_static/live/pyodide/`` and its
-wheels from ``_static/live/wheels/`` (``disablePyPIFallback``: nothing from PyPI).
+(:func:`setup_cell`) that, under Pyodide only, installs rocketlib's own wheel by its
+file name from the book's own site, and does nothing in any other Jupyter (a bare
+``pip install rocketlib`` there would install whatever someone published on PyPI
+under that name). The kernel takes Pyodide from the verified runtime in
+``_static/live/pyodide/`` and its wheels from ``_static/live/wheels/``
+(``disablePyPIFallback``: nothing from PyPI).
+
 Notebooks a reader edits are kept in the browser's own storage for the site
 (JupyterLite's contents in IndexedDB, per origin): nothing is sent anywhere, they
-survive a reload, and clearing the site's data brings the book's versions back.
+survive a reload, and clearing the site's data brings the book's versions back. A
+saved copy hides the book's later versions, so each served notebook carries its
+version (a digest of its cells) in its metadata, ``book_version``, and in
+``book-versions.json``; ``book_version.js`` on the notebook page compares the two
+and, where the reader's copy is of another version, says so and offers the book's,
+keeping the reader's copy under another name.
 
 The kernel (jupyterlite-pyodide-kernel 0.6.1) installs ssl, sqlite3, ipykernel, comm,
 pyodide_kernel, jedi and ipython before it starts; the shipped Pyodide lock must list
@@ -17,6 +26,7 @@ only in JupyterLite's log console.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import subprocess
@@ -26,18 +36,39 @@ from pathlib import Path
 
 import nbformat
 
-SETUP_CELL = {
-    "cell_type": "code",
-    "execution_count": None,
-    "id": "live-setup",
-    "metadata": {},
-    "outputs": [],
-    "source": (
-        "# Runs in your browser: installs rocketlib (and ipywidgets) into this page's Python,\n"
-        "# from the book's own site. Run it first (Run All does).\n"
-        "%pip install -q rocketlib"
-    ),
-}
+VERSION_KEY = "book_version"  # notebook metadata: the book's version of the notebook
+VERSIONS = "book-versions.json"  # notebook file name -> its version, beside the app pages
+VERSION_SCRIPT = Path(__file__).with_name("book_version.js")
+
+
+def setup_cell(wheel: str) -> dict:
+    """The first cell of each JupyterLite notebook: rocketlib's wheel ``wheel``, in Pyodide only.
+
+    The kernel's script lies in the book's ``_lite/`` folder, beside ``_static/``: the
+    wheel's address follows from it, wherever the book is hosted.
+    """
+    source = (
+        "# Run this cell first (Run All does). In the book's JupyterLite it installs the\n"
+        "# book's own rocketlib into this page's Python, from the book's site. Anywhere\n"
+        "# else it does nothing: there, install rocketlib from the same wheel,\n"
+        f"#   pip install <the book's address>/_static/live/wheels/{wheel}\n"
+        "import sys\n"
+        "\n"
+        'if sys.platform == "emscripten":\n'
+        "    import piplite\n"
+        "    from js import location  # the kernel's script, under the book's _lite/\n"
+        "\n"
+        '    book = location.href.split("/_lite/")[0]\n'
+        f'    await piplite.install(f"{{book}}/_static/live/wheels/{wheel}")\n'
+    )
+    return {"cell_type": "code", "execution_count": None, "id": "live-setup", "metadata": {},
+            "outputs": [], "source": source}
+
+
+def version(nb: dict) -> str:
+    """The book's version of a notebook: a digest of the kind and source of its cells."""
+    cells = [(c["cell_type"], "".join(c["source"])) for c in nb["cells"]]
+    return hashlib.sha256(json.dumps(cells, ensure_ascii=False).encode()).hexdigest()[:16]
 
 
 def _config(runtime: str) -> dict:
@@ -63,9 +94,12 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
         contents, lite_dir = Path(tmp) / "contents", Path(tmp) / "lite"
         contents.mkdir()
         lite_dir.mkdir()
+        rocketlib = next(w for w in wheels if w.startswith("rocketlib-"))
+        versions = {}
         for path in notebooks:
             nb = nbformat.read(path, as_version=4)
-            nb.cells.insert(0, nbformat.from_dict(SETUP_CELL))
+            nb.cells.insert(0, nbformat.from_dict(setup_cell(rocketlib)))
+            nb.metadata[VERSION_KEY] = versions[path.name] = version(nb)
             nbformat.validate(nb)
             # Sources and output texts as single strings, as a Jupyter server sends them:
             # JupyterLite serves the file as it is, and JupyterLab's front end (its table of
@@ -86,7 +120,20 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
             raise RuntimeError(
                 f"jupyter lite build failed:\n{done.stdout[-1500:]}{done.stderr[-1500:]}")
     _link_icons(target)
+    _add_version_check(target, versions)
     return target
+
+
+def _add_version_check(target: Path, versions: dict) -> None:
+    """The versions of the served notebooks, and the script that compares a saved copy's."""
+    (target / VERSIONS).write_text(json.dumps(versions, indent=1, sort_keys=True) + "\n",
+                                   encoding="utf-8")
+    shutil.copy2(VERSION_SCRIPT, target / VERSION_SCRIPT.name)
+    page = target / "notebooks" / "index.html"
+    html = page.read_text(encoding="utf-8")
+    page.write_text(html.replace(
+        "</head>", f'  <script src="../{VERSION_SCRIPT.name}" defer></script>\n  </head>', 1),
+        encoding="utf-8")
 
 
 def _link_icons(target: Path) -> None:
