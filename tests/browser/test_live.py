@@ -9,7 +9,10 @@ go to the book's own server (Chromium's network log covers dedicated workers; th
 server's own log is checked too). Timings go to _build/live-timings.json.
 
 ``make browser`` runs Fig. 13.3 only (the five-minute ``make test``); ``make
-test-live`` runs all three and the JupyterLite notebook (LIVE_ALL=1).
+test-live`` (LIVE_ALL=1) runs all three, and in JupyterLite: Run All on every notebook (each
+opened from its page's launcher; no error output, the exercises' solutions pass ``check``),
+a slider of an explorer there redrawing its figure, and the notice that a copy the reader
+saved from an older version of a notebook is not the book's (the copy is kept).
 """
 
 import http.server
@@ -24,6 +27,7 @@ import pytest
 from selenium import webdriver
 from selenium.common.exceptions import TimeoutException
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
@@ -165,56 +169,215 @@ def test_live_figure(browser, server, number):
     TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
 
 
-@pytest.mark.skipif(not (HTML / "_lite" / "notebooks" / "index.html").exists(),
-                    reason="JupyterLite was not built")
-@pytest.mark.skipif(not os.environ.get("LIVE_ALL"), reason="in make test-live (LIVE_ALL=1)")
-def test_exercises_notebook_runs_in_jupyterlite(browser, server):
-    """An exercises page's launcher opens its notebook in JupyterLite; Run All checks answers."""
-    browser.get_log("performance")
-    PrefixHandler.requests.clear()
-    browser.get(server + "book/exercises_13_3.html")
-    link = browser.find_element(By.CSS_SELECTOR, "[data-live-notebook]")
-    assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
-    started = time.perf_counter()
-    browser.get(link.get_attribute("href"))
-    # Run -> Run All Cells, as a reader would; the cells wait for the kernel to start.
-    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
-    menu = WebDriverWait(browser, 30).until(lambda d: [
-        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-MenuBar-item") if e.text == "Run"])
-    menu[0].click()
-    item = WebDriverWait(browser, 10).until(lambda d: [
+LITE = HTML / "_lite"
+LITE_NOTEBOOKS = sorted(p.name for p in (LITE / "files").glob("*.ipynb"))
+# JupyterLite's contents in IndexedDB (book/_ext/live/book_version.js reads the same)
+STORAGE = f"JupyterLite Storage - {PREFIX}_lite/"
+needs_lite = pytest.mark.skipif(
+    not (os.environ.get("LIVE_ALL") and (LITE / "notebooks" / "index.html").exists()),
+    reason="in make test-live (LIVE_ALL=1), where the book was built with JupyterLite")
+RUN_ALL_S = 300  # at most, per notebook: the kernel's start, rocketlib's install, every cell
+
+# get / put / delete / clear the store of saved files; a database that is not there stays so
+_FILES = """
+const [name, action, key, value, done] = arguments;
+const open = indexedDB.open(name);
+open.onupgradeneeded = () => open.transaction.abort();
+open.onerror = () => done(null);
+open.onsuccess = () => {
+  const db = open.result;
+  if (!db.objectStoreNames.contains("files")) { db.close(); done(null); return; }
+  const tx = db.transaction("files", action === "get" ? "readonly" : "readwrite");
+  const store = tx.objectStore("files");
+  const request = {get: () => store.get(key), put: () => store.put(value, key),
+                   delete: () => store.delete(key), clear: () => store.clear()}[action]();
+  tx.oncomplete = () => { db.close(); done(request.result === undefined ? null : request.result); };
+  tx.onerror = () => { db.close(); done("failed: " + tx.error); };
+};
+"""
+
+
+def _files(browser, action, key=None, value=None):
+    return browser.execute_async_script(_FILES, STORAGE, action, key, value)
+
+
+def _menu(browser, menu, item):
+    """Choose menu > item from JupyterLite's menu bar, as a reader does."""
+    WebDriverWait(browser, 30).until(lambda d: [
+        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-MenuBar-item")
+        if e.text == menu])[0].click()
+    WebDriverWait(browser, 10).until(lambda d: [
         e for e in d.find_elements(By.CSS_SELECTOR, ".lm-Menu-item")
-        if e.text.startswith("Run All Cells")])
-    item[0].click()
-    # The notebook opens with the book's own outputs (a "Correct" among them), so wait
-    # until this kernel has run every code cell: the last of its n code cells shows [n]
-    # (a fresh kernel counts from 1), those on screen before it [n-k]..[n-1], none [*].
-    notebook = json.loads((HTML / "_lite" / "files" / "exercises_13_3.ipynb").read_text())
-    n = sum(c["cell_type"] == "code" for c in notebook["cells"])
+        if e.text.startswith(item)])[0].click()
 
-    def prompts(d):
-        return [e.text.strip() for e in d.find_elements(
-            By.CSS_SELECTOR, ".jp-CodeCell .jp-InputArea-prompt")]
 
-    def all_run(d):
-        seen = prompts(d)
-        return bool(seen) and seen == [f"[{i}]:" for i in range(n - len(seen) + 1, n + 1)]
+def _open_from_its_page(browser, server, name):
+    """The page's launcher link, followed: the notebook open in JupyterLite."""
+    browser.get(server + f"book/{name.removesuffix('.ipynb')}.html")
+    link = browser.find_element(By.CSS_SELECTOR, f'[data-live-notebook="{name}"]')
+    assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
+    browser.get(link.get_attribute("href"))
+    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
 
-    try:
-        WebDriverWait(browser, 240, poll_frequency=0.5).until(all_run)
-    except TimeoutException:
-        pytest.fail(f"Run All did not finish: prompts {prompts(browser)}")
-    elapsed = time.perf_counter() - started
-    outputs = browser.find_elements(By.CSS_SELECTOR, ".jp-OutputArea-output")
-    text = "\n".join(e.text for e in outputs)
-    assert "Correct" in text, text[-2000:]
-    assert "Traceback" not in text and "Error:" not in text, text[-2000:]
+
+def _idle(browser):
+    return browser.execute_script(
+        "const s = document.querySelector('.jp-Notebook-ExecutionIndicator');"
+        "return s !== null && s.dataset.status === 'idle' && ![...document.querySelectorAll("
+        "'.jp-InputArea-prompt')].some(e => e.textContent.includes('*'))")
+
+
+def _run_all(browser, name):
+    """Run > Run All Cells, then File > Save: the notebook as run, read back from the browser.
+
+    Cells below the first screen join the page only in idle time (JupyterLab's windowing), so
+    the verdict comes from the saved notebook: every code cell run, or the error output where
+    Run All stopped.
+    """
+    _menu(browser, "Run", "Run All Cells")
+    deadline = time.monotonic() + RUN_ALL_S
+    while True:
+        left = deadline - time.monotonic()
+        try:
+            WebDriverWait(browser, max(left, 1), poll_frequency=0.5).until(_idle)
+        except TimeoutException:
+            pytest.fail(f"{name}: Run All did not finish within {RUN_ALL_S} s")
+        _files(browser, "delete", name)
+        _menu(browser, "File", "Save Notebook")
+        saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(
+            lambda d: _files(d, "get", name))["content"]
+        code = [c for c in saved["cells"] if c["cell_type"] == "code"]
+        errors = [o for c in code for o in c["outputs"] if o["output_type"] == "error"]
+        if errors or all(c["execution_count"] for c in code):
+            return saved, errors
+        if time.monotonic() > deadline:
+            pytest.fail(f"{name}: Run All did not finish within {RUN_ALL_S} s")
+
+
+def _text(value):
+    return value if isinstance(value, str) else "".join(value)
+
+
+def _check_only_the_books_origin(browser, server):
     urls = _requested_urls(browser)
     assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
-    assert all(p.startswith(PREFIX) for p in PrefixHandler.requests)
+    assert all(p.startswith(PREFIX) for p in PrefixHandler.requests), \
+        [p for p in PrefixHandler.requests if not p.startswith(PREFIX)]
+
+
+def _record(key, value):
     timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
-    timings["jupyterlite_run_all_to_verdict_s"] = round(elapsed, 1)
-    TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
+    timings[key] = value
+    TIMINGS.write_text(json.dumps(timings, indent=1, sort_keys=True) + "\n")
+
+
+@pytest.mark.parametrize("name", LITE_NOTEBOOKS)
+@needs_lite
+def test_run_all_in_jupyterlite(browser, server, name):
+    """Each page's launcher opens its notebook in JupyterLite; Run All runs it with no error."""
+    browser.get_log("performance")
+    PrefixHandler.requests.clear()
+    _open_from_its_page(browser, server, name)
+    _files(browser, "clear")  # no saved copy of an earlier test
+    started = time.perf_counter()
+    saved, errors = _run_all(browser, name)
+    elapsed = time.perf_counter() - started
+    assert not errors, "\n".join(f"{e['ename']}: {e['evalue']}" for e in errors)
+    streams = "\n".join(_text(o.get("text", "")) for c in saved["cells"]
+                        if c["cell_type"] == "code" for o in c["outputs"])
+    assert "Traceback" not in streams, streams[-2000:]
+    if name.startswith("exercises_"):  # the worked solutions' answers pass check()
+        verdicts = "\n".join(_text(o.get("data", {}).get("text/markdown", ""))
+                             for c in saved["cells"] if c["cell_type"] == "code"
+                             for o in c["outputs"])
+        assert "Correct" in verdicts, verdicts[-2000:]
+    _check_only_the_books_origin(browser, server)
+    _record(f"jupyterlite_run_all_s {name}", round(elapsed, 1))
+
+
+@needs_lite
+def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
+    """Fig. 13.4's explorer in the 13.5 notebook: a slider step gives a new image."""
+    name = "13_5_restricted_staging.ipynb"
+    browser.get_log("performance")
+    PrefixHandler.requests.clear()
+    _open_from_its_page(browser, server, name)
+    _files(browser, "clear")
+    _, errors = _run_all(browser, name)
+    assert not errors
+    # scroll down through the windowed notebook until the explorer's controls are on the page
+    handles = []
+    for _ in range(200):
+        handles = browser.find_elements(By.CSS_SELECTOR, ".jupyter-widgets .noUi-handle")
+        if handles:
+            break
+        browser.execute_script(
+            "document.querySelector('.jp-WindowedPanel-outer').scrollBy(0, 400)")
+        time.sleep(0.1)
+    assert handles, "the explorer's sliders did not appear"
+    explorer = handles[0].find_element(
+        By.XPATH, "ancestor::div[contains(@class, 'widget-vbox')][last()]")
+    slider = explorer.find_elements(By.CSS_SELECTOR, ".noUi-handle")[-1]  # the point read off
+    track = slider.find_element(By.XPATH, "ancestor::div[contains(@class, 'noUi-base')]")
+    image = explorer.find_element(By.CSS_SELECTOR, "img")
+    browser.execute_script("arguments[0].scrollIntoView({block: 'center'})", track)
+    value, before = slider.get_attribute("aria-valuenow"), image.get_attribute("src")
+    moved = time.perf_counter()
+    # a click on the slider's track, a quarter of its length right of its middle
+    ActionChains(browser).move_to_element_with_offset(
+        track, track.size["width"] // 4, 0).click().perform()
+    WebDriverWait(browser, 60, poll_frequency=0.1).until(
+        lambda d: image.get_attribute("src") != before)
+    assert slider.get_attribute("aria-valuenow") != value
+    _record("jupyterlite_slider_to_new_image_s", round(time.perf_counter() - moved, 2))
+    _check_only_the_books_origin(browser, server)
+
+
+@needs_lite
+def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server):
+    """A copy saved from an older version of the book: JupyterLite says so, offers the book's."""
+    name = "exercises_13_3.ipynb"
+    mark = "My own note on this page."
+    versions = json.loads((LITE / "book-versions.json").read_text())
+    browser.get_log("performance")
+    PrefixHandler.requests.clear()
+    _open_from_its_page(browser, server, name)
+    _files(browser, "clear")
+    _menu(browser, "File", "Save Notebook")
+    saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(lambda d: _files(d, "get", name))
+    # JupyterLab's save keeps the served notebook's version
+    assert saved["content"]["metadata"]["book_version"] == versions[name]
+
+    def notice(d):
+        return d.find_elements(By.CSS_SELECTOR, ".book-version-notice")
+
+    browser.refresh()
+    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
+    time.sleep(3)  # the check runs once, at load
+    assert not notice(browser), "a copy of the book's own version was announced as older"
+
+    # the same copy, edited by its reader and saved when the book had another version
+    saved["content"]["metadata"]["book_version"] = "0" * 16
+    first = next(c for c in saved["content"]["cells"] if c["cell_type"] == "markdown")
+    first["source"] = mark + "\n\n" + _text(first["source"])
+    _files(browser, "put", name, saved)
+    browser.refresh()
+    box = WebDriverWait(browser, 60).until(notice)[0]
+    assert "newer version" in box.text
+    assert mark in browser.find_element(By.CSS_SELECTOR, ".jp-Notebook").text
+    box.find_element(By.CSS_SELECTOR, "[data-book-version=open]").click()
+    # the page reloads on the book's version; the reader's copy is kept beside it
+    copy = name.replace(".ipynb", " (your copy).ipynb")
+    kept = WebDriverWait(browser, 30, poll_frequency=0.2).until(lambda d: _files(d, "get", copy))
+    assert mark in json.dumps(kept["content"])
+    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
+    time.sleep(3)
+    assert not notice(browser)
+    assert mark not in browser.find_element(By.CSS_SELECTOR, ".jp-Notebook").text
+    browser.get(server + "_lite/tree/index.html")
+    WebDriverWait(browser, 60).until(lambda d: copy in d.find_element(By.TAG_NAME, "body").text)
+    _check_only_the_books_origin(browser, server)
+    _files(browser, "clear")
 
 
 def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):

@@ -83,6 +83,12 @@ def _config(runtime: str) -> dict:
                     "disablePyPIFallback": True,
                 }
             },
+            # Every cell on the page (those below the first screen attached in idle time),
+            # not only those in view (JupyterLab's "full"): the browser's find searches the
+            # whole notebook, and an explorer's controls stay on the page when scrolled past.
+            "settingsOverrides": {
+                "@jupyterlab/notebook-extension:tracker": {"windowingMode": "defer"},
+            },
         },
     }
 
