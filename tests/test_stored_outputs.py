@@ -49,14 +49,6 @@ def _shown(nb):
     return specs
 
 
-def _finer(spec_a, spec_b):
-    """The spec of the two that shows more digits (fixed-point specs by their decimals)."""
-    def digits(spec):
-        m = re.fullmatch(r",?\.(\d+)[fg]", spec)
-        return int(m[1]) if m else (6 if spec in ("g", "") else 0)
-    return spec_a if digits(spec_a) >= digits(spec_b) else spec_b
-
-
 def _significant(token):
     mantissa = re.split(r"[eE]", token)[0].replace(",", "").replace("-", "").replace(".", "")
     return len(mantissa.lstrip("0"))
@@ -64,28 +56,25 @@ def _significant(token):
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
 def test_each_glued_number_carries_only_the_digits_its_text_shows(path):
+    # Every time: a value glued at 5 decimals and shown at 3 too would be rounded twice there
+    # (7.928502 glued as 7.9285 shows as 7.928, not 7.929), so each precision has its name.
     nb = json.loads(path.read_text(encoding="utf-8"))
     glued, shown = _glued(nb), _shown(nb)
     problems = []
     for name, specs in sorted(shown.items()):
         if name not in glued:
             continue  # a glued Markdown text or an exercise's field, checked by the build
-        text = glued[name]
         try:
-            value = float(text)
+            value = float(glued[name])
         except ValueError:
             continue  # a string (a printed value as the chapter prints it)
-        finest = ""
-        for spec in specs:
-            finest = _finer(finest, spec) if finest else spec
-        if not finest:
-            continue  # shown as stored: an int or a string
-        printed = format(value, finest).replace(",", "")
-        if float(printed) != value:
-            problems.append(f"{name} = {text}, shown as :{finest} ({printed})")
+        for spec in sorted(specs - {""}):  # no spec: shown as stored, an int or a string
+            printed = format(value, spec).replace(",", "")
+            if float(printed) != value:
+                problems.append(f"{name} = {glued[name]}, shown as :{spec} ({printed})")
     assert not problems, (
-        "glue these at the precision their text shows (glue_numbers(..., digits=N)): "
-        + "; ".join(problems))
+        "glue each at the precision its text shows (glue_numbers(digits=N, ...)), one name "
+        "per precision: " + "; ".join(problems))
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
@@ -130,4 +119,3 @@ def test_the_rules_catch_what_they_should():
     assert _significant("0.5747570394") == 10 and _significant("191,221.4") == 7
     assert _significant("-1.25e-05") == 3
     assert FLOAT.findall("x = 0.9382622145, n = 7, <Figure size 700x500>") == ["0.9382622145"]
-    assert _finer(".1f", ".3f") == ".3f" and _finer(",.0f", "g") == "g"
