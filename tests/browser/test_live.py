@@ -333,6 +333,13 @@ def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
     _check_only_the_books_origin(browser, server)
 
 
+def _title_cell(browser):
+    """The text of the notebook's first markdown cell, once it is rendered on the page."""
+    return WebDriverWait(browser, 60, poll_frequency=0.2).until(lambda d: next(
+        (e.text for e in d.find_elements(By.CSS_SELECTOR, ".jp-MarkdownCell .jp-RenderedMarkdown")
+         if "Exercises for 13.3" in e.text), None))
+
+
 @needs_lite
 def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server):
     """A copy saved from an older version of the book: JupyterLite says so, offers the book's."""
@@ -364,7 +371,7 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     browser.refresh()
     box = WebDriverWait(browser, 60).until(notice)[0]
     assert "newer version" in box.text
-    assert mark in browser.find_element(By.CSS_SELECTOR, ".jp-Notebook").text
+    assert mark in _title_cell(browser), "the page does not show the reader's copy"
     box.find_element(By.CSS_SELECTOR, "[data-book-version=open]").click()
     # the page reloads on the book's version; the reader's copy is kept beside it
     copy = name.replace(".ipynb", " (your copy).ipynb")
@@ -373,7 +380,7 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
     time.sleep(3)
     assert not notice(browser)
-    assert mark not in browser.find_element(By.CSS_SELECTOR, ".jp-Notebook").text
+    assert mark not in _title_cell(browser), "the page still shows the reader's copy"
     browser.get(server + "_lite/tree/index.html")
     WebDriverWait(browser, 60).until(lambda d: copy in d.find_element(By.TAG_NAME, "body").text)
     _check_only_the_books_origin(browser, server)
