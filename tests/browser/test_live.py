@@ -30,6 +30,7 @@ from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.expected_conditions import staleness_of
 from selenium.webdriver.support.ui import WebDriverWait
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -374,10 +375,12 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     assert mark in _title_cell(browser), "the page does not show the reader's copy"
     box.find_element(By.CSS_SELECTOR, "[data-book-version=open]").click()
     # the page reloads on the book's version; the reader's copy is kept beside it
-    copy = name.replace(".ipynb", " (your copy).ipynb")
-    kept = WebDriverWait(browser, 30, poll_frequency=0.2).until(lambda d: _files(d, "get", copy))
-    assert mark in json.dumps(kept["content"])
+    WebDriverWait(browser, 30).until(staleness_of(box))
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
+    copy = name.replace(".ipynb", " (your copy).ipynb")
+    kept = _files(browser, "get", copy)
+    assert kept and mark in json.dumps(kept["content"]), "the reader's copy was not kept"
+    assert _files(browser, "get", name) is None, "the old copy is still under the book's name"
     time.sleep(3)
     assert not notice(browser)
     assert mark not in _title_cell(browser), "the page still shows the reader's copy"
