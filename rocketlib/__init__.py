@@ -20,10 +20,15 @@ from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
 from rocketlib.lagrange import ConstrainedExtremum, extrema_on_circle
 from rocketlib.orbits import (
+    MIN_PERIGEE_ALTITUDE,
     MU_EARTH,
+    MU_MODEL,
     OMEGA_EARTH,
+    OsculatingOrbit,
     circular_orbit_speed,
+    hohmann_completion,
     launch_delta_v,
+    osculating_orbit,
     surface_rotation_speed,
 )
 from rocketlib.performance import (
@@ -95,7 +100,9 @@ __all__ = [
     "AscentStage",
     "ATM",
     "G0",
+    "MIN_PERIGEE_ALTITUDE",
     "MU_EARTH",
+    "MU_MODEL",
     "OMEGA_EARTH",
     "R_EARTH",
     "RHO0",
@@ -107,6 +114,7 @@ __all__ = [
     "OptimalStagingResult",
     "OrbitSizingResult",
     "OrbitSizingStep",
+    "OsculatingOrbit",
     "RestrictedStagingResult",
     "RoundTripResult",
     "SoundingRocketResult",
@@ -125,6 +133,7 @@ __all__ = [
     "extrema_on_circle",
     "flight_path_angle_rate",
     "gravity",
+    "hohmann_completion",
     "launch_delta_v",
     "mach_number",
     "mass_flow_rate",
@@ -132,6 +141,7 @@ __all__ = [
     "lagrange_speed",
     "lagrange_speed_slope",
     "optimal_staging",
+    "osculating_orbit",
     "payload_for_delta_v",
     "payload_ratio",
     "pitchover_angle_for",

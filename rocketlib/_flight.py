@@ -45,7 +45,10 @@ _ATOL_VERTICAL_H = 1e-9
 
 
 def gravity(h):
-    """g0 / (1 + h/R_E)^2, Eq. (1.36), for a float or an array h [m]; unchecked."""
+    """g0 / (1 + h/R_E)^2, Eq. (1.36), for a float or an array h [m]; unchecked.
+
+    The field of mu = g0 R_E^2, :data:`rocketlib.orbits.MU_MODEL`.
+    """
     return G0 / (1 + h / R_EARTH) ** 2
 
 
