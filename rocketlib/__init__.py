@@ -14,7 +14,14 @@ Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets
 """
 
 from rocketlib._validation import InfeasibleDesignError
-from rocketlib.ascent import AscentResult, AscentStage, pitchover_angle_for_ascent, simulate_ascent
+from rocketlib.ascent import (
+    AscentResult,
+    AscentStage,
+    OrbitInsertion,
+    fly_to_orbit,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
+)
 from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
@@ -112,6 +119,7 @@ __all__ = [
     "GravityTurnResult",
     "InfeasibleDesignError",
     "OptimalStagingResult",
+    "OrbitInsertion",
     "OrbitSizingResult",
     "OrbitSizingStep",
     "OsculatingOrbit",
@@ -132,6 +140,7 @@ __all__ = [
     "exhaust_velocity",
     "extrema_on_circle",
     "flight_path_angle_rate",
+    "fly_to_orbit",
     "gravity",
     "hohmann_completion",
     "launch_delta_v",

@@ -212,7 +212,7 @@ def _independent_orbit(exercise_id):
         gamma0 = brentq(lambda g: reference_gravity_turn(**inputs, pitchover_angle_deg=g)[
             "burnout_gamma_deg"], 89.7, 89.85, xtol=1e-10)
         r = reference_gravity_turn(**inputs, pitchover_angle_deg=gamma0)
-        v_c = math.sqrt(398_600e9 / (6378e3 + r["burnout_altitude"]))
+        v_c = math.sqrt(G0 * R_E**2 / (R_E + r["burnout_altitude"]))  # the model's own field
         return {"gamma0": gamma0, "shortfall": v_c - r["burnout_speed"]}
     # EO.1: Example 13.7's stages sized (13.6) for Problem 13.2's budget
     e = examples.EXAMPLE_13_7
@@ -231,7 +231,7 @@ def _independent_orbit(exercise_id):
     gamma0 = brentq(lambda g: fly(g)[-1]["inertial_gamma_deg"], 89.3, 89.9, xtol=1e-10)
     flight = fly(gamma0)
     last = flight[-1]
-    v_c = math.sqrt(398_600e9 / (6378e3 + last["burnout_altitude"]))
+    v_c = math.sqrt(G0 * R_E**2 / (R_E + last["burnout_altitude"]))  # the model's own field
     return {"losses": sum(s["drag_loss"] + s["gravity_loss"] for s in flight),
             "speed_margin": last["inertial_speed"] - v_c}
 

@@ -583,12 +583,16 @@ CAPSTONE_DIAMETER = 3.0  # m
 )
 def _eo_1():
     e, p = EXAMPLE_13_7, PROBLEM_13_2
-    first = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
-                           payload_mass=e.payload_mass,
-                           thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
-                           diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
-                           assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
-                           max_iterations=1).final.ascent
+    stages = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
+                            payload_mass=e.payload_mass,
+                            thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
+                            diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
+                            assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
+                            max_iterations=1).final.stages
+    flight = dict(payload_mass=e.payload_mass, diameter=CAPSTONE_DIAMETER,
+                  launch_latitude_deg=p.latitude_deg)
+    first = simulate_ascent(stages, **flight,
+                            pitchover_angle_deg=pitchover_angle_for_ascent(stages, **flight))
     return {"losses": first.drag_loss + first.gravity_loss,
             "speed_margin": first.orbit_speed_margin}
 
