@@ -511,16 +511,17 @@ def _aim(angle, target, where):
 class OrbitInsertion:
     """A staged ascent flown into a stated circular orbit (:func:`fly_to_orbit`). SI, degrees.
 
-    The last stage is cut off when the apogee of the orbit the vehicle is on reaches the
-    target altitude, with the pitchover aimed so that the cutoff is level in space (so the
-    cutoff point is the transfer orbit's perigee). The vehicle coasts up to that apogee and
-    there the propellant left in the last stage is burned at once (an impulsive burn) to
-    circular speed. The coast is a Kepler orbit in the field mu = g0 R_E^2; the thin air of
-    the model above the cutoff is left out.
+    The engines are shut down as soon as the apogee of the orbit the vehicle is on reaches
+    the target altitude, with the pitchover aimed so that this cutoff is level in space (so
+    that the cutoff point is the transfer orbit's perigee). The vehicle coasts up to that
+    apogee, and there the propellant it kept (the rest of the stage that was burning, and
+    any stage not yet lit) is burned at once (an impulsive burn) to circular speed. The
+    coast is a Kepler orbit in the field mu = g0 R_E^2; the thin air of the model above the
+    cutoff is left out.
 
-    A vehicle whose apogee never reaches the target burns its last stage out, level, and
-    falls short by the Delta-v that a Hohmann transfer would still need from there
-    (:func:`rocketlib.hohmann_completion`).
+    A vehicle whose apogee never reaches the target burns all its stages, the last burnout
+    level, and falls short by the Delta-v that a Hohmann transfer would still need from
+    there (:func:`rocketlib.hohmann_completion`).
 
     With ``climb_loss`` defined below, the ideal speed gain of all the stages splits as
     ``sum c_i ln n_i = v_c(target) + drag_loss + gravity_loss + climb_loss
@@ -530,16 +531,21 @@ class OrbitInsertion:
     Attributes
     ----------
     ascent : AscentResult
-        The powered flight up to the cutoff, the propellant kept in the last stage carried
-        as mass; ``ascent.orbit`` is the transfer orbit.
+        The powered flight up to the cutoff: the stages fired so far, the one cut off with
+        its kept propellant carried as mass, the stages not yet lit as part of the payload.
+        ``ascent.orbit`` is the transfer orbit.
     pitchover_angle_deg : float
         The aimed pitchover angle gamma_0 [deg].
     orbit_altitude : float
         The target circular orbit's altitude [m].
+    cutoff_stage : int
+        The stage burning at cutoff, 1 for the first.
     reserve_propellant_mass : float
-        Propellant left in the last stage at cutoff [kg] (0 if it burned out short).
+        Propellant kept at cutoff, in that stage and the stages after it [kg] (0 if the
+        vehicle burned out short of the target).
     reserve_delta_v : float
-        What that propellant gives at apogee, c ln(m_cutoff / m_empty) [m/s].
+        What the kept propellant gives at apogee, burned stage by stage: c ln(m_cutoff /
+        m_dry) for the stage cut off, then c_i ln n_i for each stage after it [m/s].
     delta_v_needed : float
         What the burn at apogee must give, v_c(target) minus the apogee speed [m/s] (for a
         vehicle that falls short, the whole Hohmann completion from its burnout).
@@ -557,6 +563,7 @@ class OrbitInsertion:
     ascent: AscentResult
     pitchover_angle_deg: float
     orbit_altitude: float
+    cutoff_stage: int
     reserve_propellant_mass: float
     reserve_delta_v: float
     delta_v_needed: float
@@ -596,14 +603,15 @@ class OrbitInsertion:
 
     @property
     def ideal_delta_v(self) -> float:
-        """sum c_i ln n_i of all the stages, the cutoff burn and the one at apogee [m/s]."""
+        """sum c_i ln n_i of all the stages: the flight to cutoff and the burn at apogee [m/s]."""
         return self.ascent.ideal_delta_v + self.reserve_delta_v
 
     def summary(self):
         """The cutoff, the transfer orbit and the burn at apogee (explicit formats)."""
         a, o = self.ascent, self.transfer_orbit
-        kept = (f"{self.reserve_propellant_mass:,.0f} kg of propellant kept"
-                if self.reached else "last stage burned out short of the apogee wanted")
+        kept = (f"stage {self.cutoff_stage} cut off, {self.reserve_propellant_mass:,.0f} kg "
+                "of propellant kept" if self.reached else
+                "burned out short of the apogee wanted")
         lines = [
             f"cutoff at t = {a.burnout_time:.1f} s, h = {a.burnout_altitude / 1e3:.1f} km, "
             f"{a.burnout_inertial_speed / 1e3:.3f} km/s in space: {kept}",
@@ -623,14 +631,14 @@ def fly_to_orbit(stages, *, payload_mass, orbit_altitude, diameter, drag_coeffic
 
     A gravity turn cannot choose the height at which it levels off, so a mission to a
     stated orbit is flown as launchers fly it: the stages burn as in
-    :func:`simulate_ascent`, the last one is shut down as soon as the apogee of the orbit
+    :func:`simulate_ascent`, the engines are shut down as soon as the apogee of the orbit
     the vehicle is on (:func:`rocketlib.osculating_orbit`, in the field mu = g0 R_E^2
     the equations integrate) reaches ``orbit_altitude``, and the pitchover angle is aimed
     so that this cutoff is level in space. The vehicle then coasts half an orbit up to
-    that apogee, where the last stage's remaining propellant is burned at once to
-    circular speed. Taking this burn as impulsive, on a Kepler coast, is our idealisation:
-    a burn of a few tens of m/s lasts seconds, and above the cutoff the model's air is
-    thinner than a ten-millionth of its sea-level density.
+    that apogee, where the propellant it kept is burned at once to circular speed. Taking
+    this burn as impulsive, on a Kepler coast, is our idealisation: a burn of a few tens
+    of m/s lasts seconds, and above the cutoff the model's air is thinner than a
+    ten-millionth of its sea-level density.
 
     Parameters
     ----------
@@ -654,9 +662,7 @@ launch_latitude_deg
     ValueError
         For impossible input, as :func:`simulate_ascent`.
     InfeasibleDesignError
-        When no pitchover gives a level cutoff, or the apogee wanted is reached before the
-        last stage lights (a vehicle far too big for the orbit: it would not need that
-        stage).
+        When no pitchover gives a level cutoff.
 
     Examples
     --------
@@ -664,8 +670,8 @@ launch_latitude_deg
     >>> stages = [Stage(propellant_mass=2e5, empty_mass=2e4, isp=300.0, thrust=4.4e6),
     ...           Stage(propellant_mass=4e4, empty_mass=4e3, isp=350.0, thrust=6e5)]
     >>> shot = fly_to_orbit(stages, payload_mass=1e3, orbit_altitude=300e3, diameter=4.0)
-    >>> shot.reached, round(shot.transfer_orbit.apogee_altitude / 1e3, 3)
-    (True, 300.0)
+    >>> shot.cutoff_stage, round(shot.transfer_orbit.apogee_altitude / 1e3, 3)
+    (2, 300.0)
     >>> abs(shot.ascent.burnout_inertial_gamma_deg) < 1e-6
     True
     """
@@ -679,29 +685,31 @@ launch_latitude_deg
                  pitchover_angle_deg=90.0, coast_times=coast_times,
                  launch_latitude_deg=launch_latitude_deg)
     stages = checked_stages(stages, flown=True)
-    last = plan.phases[plan.burn_phase[-1]]
+    coasts = checked_coasts(coast_times, len(stages) - 1)
 
     def cutoff(flight):
-        """(t, state, cut) where the apogee first reaches the target, or the last burnout."""
+        """(stage index, t, state) where the apogee first reaches the target, or
+        (None, t, state) at the last burnout if it never does."""
         def state(t):
             return _flight.sample(flight, np.array([t]))[:, 0]
 
         def above(t):
             r, v, gamma = _inertial(state(t), plan.omega)
+            if v == 0:  # at rest on the pad (no rotation): the apogee is where it stands
+                return r - R_EARTH - target
             o = osculating_orbit(r - R_EARTH, speed=v, flight_path_angle_deg=gamma / _DEG,
                                  mu=MU_MODEL)
             return (o.apogee_altitude if o.bound else math.inf) - target
 
-        t0, t1 = last.t_start, flight.phase_ends[-1][0]
-        if above(t0) >= 0:
-            return t0, state(t0), True
-        if above(t1) < 0:
-            return t1, flight.phase_ends[-1][1], False
-        t_cut = brentq(above, t0, t1, xtol=1e-9, rtol=1e-14)
-        return t_cut, state(t_cut), True
+        for i, k in enumerate(plan.burn_phase):
+            t0, t1 = plan.phases[k].t_start, flight.phase_ends[k][0]
+            if above(t1) >= 0:
+                t_cut = t0 if above(t0) >= 0 else brentq(above, t0, t1, xtol=1e-9, rtol=1e-14)
+                return i, t_cut, state(t_cut)
+        return None, flight.phase_ends[-1][0], flight.phase_ends[-1][1]
 
     def fly(gamma0_deg):
-        """The flight with this pitchover, or None if it falls back or stalls before cutoff."""
+        """The flight with this pitchover, or None if it falls back or stalls."""
         try:
             flight = _flight.fly(plan.phases, plan.turn.pitchover_altitude, gamma0_deg * _DEG)
         except InfeasibleDesignError:
@@ -714,38 +722,49 @@ launch_latitude_deg
         flight = fly(gamma0_deg)
         if flight is None:
             return None
-        return _inertial(cutoff(flight)[1], plan.omega)[2] / _DEG
+        return _inertial(cutoff(flight)[2], plan.omega)[2] / _DEG
 
     gamma0 = _aim(angle, 0.0, f"the cutoff for an apogee of {target / 1e3:g} km")
-    t_cut, _, cut = cutoff(fly(gamma0))
-    if cut and t_cut <= last.t_start:
+    cut, t_cut, _ = cutoff(fly(gamma0))
+    k = len(stages) - 1 if cut is None else cut
+    burning = plan.phases[plan.burn_phase[k]]
+    stage = stages[k]
+    burned = stage.propellant_mass if cut is None else min(
+        burning.mdot * (t_cut - burning.t_start), stage.propellant_mass)
+    if burned <= 0:
         raise InfeasibleDesignError(
-            f"the apogee reaches {target / 1e3:g} km before the last stage lights: this "
-            "vehicle does not need its last stage for the orbit (size it for less)"
+            f"the apogee reaches {target / 1e3:g} km before stage {k + 1} lights, in its "
+            "coast: this vehicle would not need that stage's propellant"
         )
-    burned = last.mdot * (t_cut - last.t_start) if cut else stages[-1].propellant_mass
-    reserve = stages[-1].propellant_mass - burned if cut else 0.0
-    flown = list(stages)
-    if cut:
-        flown[-1] = dataclasses.replace(stages[-1], propellant_mass=burned,
-                                        empty_mass=stages[-1].empty_mass + reserve)
-    ascent = simulate_ascent(flown, payload_mass=payload_mass, diameter=diameter,
-                             drag_coefficient=drag_coefficient,
+    kept = stage.propellant_mass - burned
+    later = stages[k + 1:]
+    flown = [*stages[:k], dataclasses.replace(stage, propellant_mass=burned,
+                                              empty_mass=stage.empty_mass + kept)]
+    ascent = simulate_ascent(flown, payload_mass=payload_mass + math.fsum(
+                                 s.loaded_mass for s in later),
+                             diameter=diameter, drag_coefficient=drag_coefficient,
                              pitchover_altitude=pitchover_altitude, pitchover_angle_deg=gamma0,
-                             coast_times=coast_times, launch_latitude_deg=launch_latitude_deg,
+                             coast_times=coasts[:k], launch_latitude_deg=launch_latitude_deg,
                              min_perigee_altitude=min_perigee_altitude)
     v_cut, h_cut, orbit = ascent.burnout_inertial_speed, ascent.burnout_altitude, ascent.orbit
     v_target = circular_orbit_speed(target, mu=MU_MODEL)
-    if cut:
-        m_cut = last.m_start - burned
-        reserve_dv = exhaust_velocity(stages[-1].isp) * math.log(m_cut / (m_cut - reserve))
+    if cut is not None:
+        # the kept propellant, burned at apogee stage by stage
+        m = burning.m_start - burned
+        reserve_dv = exhaust_velocity(stage.isp) * math.log(m / (m - kept))
+        m -= kept + stage.empty_mass
+        for s in later:
+            reserve_dv += exhaust_velocity(s.isp) * math.log(m / (m - s.propellant_mass))
+            m -= s.loaded_mass
         needed = v_target - orbit.apogee_speed
         coast = orbit.time_to_apogee
     else:  # burned out level below the target apogee: what a Hohmann transfer still needs
         reserve_dv = 0.0
         needed = hohmann_completion(h_cut, speed=v_cut, orbit_altitude=target, mu=MU_MODEL)
         coast = math.pi * math.sqrt(((2 * R_EARTH + h_cut + target) / 2) ** 3 / MU_MODEL)
-    return OrbitInsertion(ascent=ascent, pitchover_angle_deg=gamma0, orbit_altitude=target,
-                          reserve_propellant_mass=reserve, reserve_delta_v=reserve_dv,
-                          delta_v_needed=needed, margin=reserve_dv - needed,
-                          climb_loss=v_cut + needed - v_target, coast_time=coast)
+    return OrbitInsertion(
+        ascent=ascent, pitchover_angle_deg=gamma0, orbit_altitude=target, cutoff_stage=k + 1,
+        reserve_propellant_mass=0.0 if cut is None else kept + math.fsum(
+            s.propellant_mass for s in later),
+        reserve_delta_v=reserve_dv, delta_v_needed=needed, margin=reserve_dv - needed,
+        climb_loss=v_cut + needed - v_target, coast_time=coast)

@@ -14,7 +14,7 @@ as that one-dimensional motion: dv/dt = T/m - D/m - g + Omega^2 r. At pitchover 
 relative to the earth is tilted to gamma_0 toward the east and converted to inertial.
 Integrated at rtol 1e-12.
 
-A mission to a circular orbit (``cutoff_apogee_altitude``): the last stage is shut down by a
+A mission to a circular orbit (``cutoff_apogee_altitude``): the engines are shut down by a
 terminal event when the apogee of the orbit the vehicle is on, written out from its energy
 and angular momentum in the field mu = g0 R_E^2, reaches the altitude given.
 :func:`coast_to_apogee` then integrates the unpowered two-body motion up to that apogee.
@@ -51,8 +51,9 @@ def reference_ascent(stages, payload_mass, diameter, drag_coefficient=0.5,
     earth-relative speed, flight-path angle, altitude, downrange distance (along the ground,
     from the launch site), the drag and gravity losses since the previous burnout, the
     inertial speed and flight-path angle, the mass, and the inertial position and velocity.
-    With ``cutoff_apogee_altitude`` the last dict is the last stage's cutoff (``"cut"``
-    True) if the apogee reached that altitude before burnout.
+    With ``cutoff_apogee_altitude`` the last dict is the cutoff (``"cut"`` True, ``"stage"``
+    the index of the stage cut off) if the apogee reached that altitude before the last
+    burnout.
     """
     omega = 0.0 if launch_latitude_deg is None else OMEGA_E * math.cos(
         math.radians(launch_latitude_deg))
@@ -123,7 +124,8 @@ def reference_ascent(stages, payload_mass, diameter, drag_coefficient=0.5,
     ends = sorted({piece[1] for piece in pieces})
     for t_end in ends:
         # Piece by piece: thrust and mass flow jump at each end.
-        cut = cutoff_apogee_altitude is not None and t_end == burnouts[-1]
+        burning = any(p[1] == t_end and p[3] > 0 for p in pieces)
+        cut = cutoff_apogee_altitude is not None and burning
         sol = solve_ivp(rates, (t, t_end), s, events=apogee_reached if cut else None, **TOL)
         cut = cut and sol.status == 1
         t, s = (sol.t_events[0][0], sol.y_events[0][0]) if cut else (t_end, sol.y[:, -1])
@@ -145,6 +147,7 @@ def reference_ascent(stages, payload_mass, diameter, drag_coefficient=0.5,
                 "inertial_speed": inertial,
                 "inertial_gamma_deg": math.degrees(math.asin((ux * px + uy * py) / (r * inertial))),
                 "mass": mass_thrust(t)[0],
+                "stage": len(out),
                 "position": (px, py),
                 "velocity": (ux, uy),
                 "cut": cut,
@@ -199,9 +202,10 @@ def reference_mission(stages, payload_mass, diameter, orbit_altitude, launch_lat
                       **flight):
     """A mission to a circular orbit, worked out independently of rocketlib.
 
-    The last stage is cut off when the apogee reaches ``orbit_altitude`` (or burns out short
-    of it), the pitchover aimed for a level cutoff; the coast to apogee is integrated; the
-    propellant kept gives c ln(m_cut / m_empty), the burn at apogee needs v_c - v_apogee.
+    The engines are cut off when the apogee reaches ``orbit_altitude`` (or the last stage
+    burns out short of it), the pitchover aimed for a level cutoff; the coast to apogee is
+    integrated; the propellant kept gives c ln(m_cut / m_dry) for the stage cut off and
+    c ln n for each stage after it; the burn at apogee needs v_c - v_apogee.
     A vehicle that burns out short is completed by a Hohmann ellipse, written out here.
     Returns a dict (SI, degrees).
     """
@@ -215,12 +219,20 @@ def reference_mission(stages, payload_mass, diameter, orbit_altitude, launch_lat
     end = states[-1]
     r_t = R_E + orbit_altitude
     v_t = math.sqrt(MU / r_t)
-    mp, me, isp, _ = stages[-1]
-    m_empty = payload_mass + me  # what is left when the last stage's tanks are dry
+    kept = 0.0
     if end["cut"]:
         coast, apogee, v_apogee = coast_to_apogee(end["position"], end["velocity"])
         needed = v_t - v_apogee
-        reserve_dv = isp * G0 * math.log(end["mass"] / m_empty)
+        # the rest of the stage cut off, then every stage not yet lit, burned at apogee
+        k = end["stage"]
+        m = end["mass"]
+        m_dry = payload_mass + stages[k][1] + sum(mp + me for mp, me, _, _ in stages[k + 1:])
+        reserve_dv = stages[k][2] * G0 * math.log(m / m_dry)
+        kept = m - m_dry + sum(mp for mp, _, _, _ in stages[k + 1:])
+        m = m_dry - stages[k][1]
+        for mp, me, isp, _ in stages[k + 1:]:
+            reserve_dv += isp * G0 * math.log(m / (m - mp))
+            m -= mp + me
     else:
         r = R_E + end["burnout_altitude"]
         v_1 = math.sqrt(2 * MU * r_t / (r * (r + r_t)))  # perigee speed of the r x r_t ellipse
@@ -228,7 +240,7 @@ def reference_mission(stages, payload_mass, diameter, orbit_altitude, launch_lat
         needed = (v_1 - end["inertial_speed"]) + (v_t - v_1 * r / r_t)
         reserve_dv = 0.0
     return {"pitchover_angle_deg": gamma0, "states": states, "cut": end["cut"],
-            "reserve_mass": end["mass"] - m_empty if end["cut"] else 0.0,
+            "reserve_mass": kept, "cutoff_stage": end["stage"] + 1,
             "coast_time": coast, "apogee_altitude": apogee, "needed": needed,
             "reserve_delta_v": reserve_dv, "margin": reserve_dv - needed,
             "drag_loss": sum(s["drag_loss"] for s in states),

@@ -14,7 +14,6 @@ from ascent_reference import reference_mission
 from rocketlib import (
     G0,
     R_EARTH,
-    InfeasibleDesignError,
     Stage,
     fly_to_orbit,
     optimal_staging,
@@ -60,6 +59,7 @@ def test_the_first_vehicle_flown_to_300_km_against_the_reference():
                         launch_latitude_deg=LAT)
     ref = reference_mission(_tuples(FIRST), E.payload_mass, 3.0, 300e3, LAT)
     assert ref["cut"] and shot.reached
+    assert shot.cutoff_stage == ref["cutoff_stage"] == 3
     assert shot.pitchover_angle_deg == pytest.approx(ref["pitchover_angle_deg"], abs=1e-8)
     assert shot.reserve_propellant_mass == pytest.approx(ref["reserve_mass"], rel=1e-6)
     cut = ref["states"][-1]
@@ -119,11 +119,24 @@ def test_a_vehicle_that_cannot_reach_its_orbit_is_short_by_a_hohmann_completion(
         ideal, rel=1e-10)
 
 
-def test_a_vehicle_too_big_for_its_orbit_needs_no_last_stage():
+def test_a_vehicle_too_big_for_its_orbit_is_cut_off_before_its_last_stage():
+    # Sized for 1.5 km/s more, the vehicle's apogee reaches 300 km while stage 2 burns: it is
+    # cut off there and keeps the rest of stage 2 and all of stage 3 for the burn at apogee.
     big = _stages(BUDGET + 1500.0)
-    with pytest.raises(InfeasibleDesignError, match="before the last stage lights"):
-        fly_to_orbit(big, payload_mass=E.payload_mass, orbit_altitude=300e3, diameter=3.0,
-                     launch_latitude_deg=LAT)
+    shot = fly_to_orbit(big, payload_mass=E.payload_mass, orbit_altitude=300e3, diameter=3.0,
+                        launch_latitude_deg=LAT)
+    ref = reference_mission(_tuples(big), E.payload_mass, 3.0, 300e3, LAT)
+    assert shot.cutoff_stage == ref["cutoff_stage"] == 2
+    assert len(shot.ascent.stages) == 2
+    assert shot.reserve_propellant_mass == pytest.approx(ref["reserve_mass"], rel=1e-6)
+    assert shot.reserve_propellant_mass > big[2].propellant_mass
+    assert shot.margin == pytest.approx(ref["margin"], abs=1e-3)
+    assert shot.coast_time == pytest.approx(ref["coast_time"], abs=0.01)
+    ideal = _rocket_equation(big, E.payload_mass)
+    v_t = math.sqrt(MU / (R_EARTH + 300e3))
+    assert shot.ideal_delta_v == pytest.approx(ideal, rel=1e-10)
+    assert v_t + shot.gross_losses - shot.ascent.rotation_gain + shot.margin == pytest.approx(
+        ideal, rel=1e-10)
 
 
 def test_size_for_orbit_sizes_for_the_stated_orbit_and_converges_from_above():
