@@ -177,10 +177,11 @@ def coast_to_apogee(position, velocity):
     return sol.t_events[0][0], math.hypot(s[0], s[1]) - R_E, math.hypot(s[2], s[3])
 
 
-def level_pitchover(fly, high=89.95, step=0.05, low=88.0):
+def level_pitchover(fly, high=89.95, step=0.05, low=70.0):
     """The pitchover angle at which ``fly(gamma0)`` (the last state's dict) ends level in space.
 
-    Scans down from ``high`` to the first angle that ends below level, then a root search.
+    Steps down from ``high`` by steps that double, to the first angle that ends below level,
+    then a root search between it and the angle before.
     """
     from scipy.optimize import brentq
 
@@ -192,10 +193,9 @@ def level_pitchover(fly, high=89.95, step=0.05, low=88.0):
         upper += (90 - upper) / 2
     lower = upper - step
     while gamma(lower) > 0:
-        lower -= step
+        upper, lower, step = lower, lower - 2 * step, 2 * step
         assert lower > low, "no level end found"
-    return brentq(gamma, lower, lower + step if gamma(lower + step) > 0 else upper,
-                  xtol=1e-12, rtol=1e-14)
+    return brentq(gamma, lower, upper, xtol=1e-12, rtol=1e-14)
 
 
 def reference_mission(stages, payload_mass, diameter, orbit_altitude, launch_latitude_deg,
