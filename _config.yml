@@ -38,25 +38,45 @@ sphinx:
     - sphinx-mathjax-offline  # MathJax 3 copied into _build/html/_static/mathjax: no CDN
   local_extensions:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
-    student_edition: book/_ext  # hide_solutions also removes gated solutions (make book-student)
-    unique_scripts: book/_ext  # Sphinx 7.4 writes some inline scripts twice: a console error
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
-    single_page: book/_ext  # `make pdf`: the single-page build renders what the HTML one does
+    # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
+    # upstream issue and when it can go (tests/test_patches.py checks)
+    unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
+    single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
+    gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true
     suppress_warnings: []
-    html_static_path: [book/_static]
+    html_static_path: [book/_static, book/_ext/patches/static]
     html_css_files: [book.css, [print.css, {media: print}]]
-    # Accessibility and narrow-screen fixes (book/_static/book.js explains them); two of
-    # pydata-sphinx-theme's header buttons are overridden in book/_templates.
-    html_js_files: [[book.js, {defer: defer}]]
-    templates_path: [book/_templates]
-    # pydata-sphinx-theme 0.17 puts back a top bar holding a second search button, which
-    # sphinx-book-theme leaves out (it has one in the sidebar)
+    # book.js: figures legible on a phone; hidden-cell-label.js (book/_ext/patches/static):
+    # the patch that names myst-nb's hidden-cell toggles by their text, for screen readers
+    html_js_files: [[book.js, {defer: defer}], [hidden-cell-label.js, {defer: defer}]]
+    # Two of pydata-sphinx-theme's header buttons overridden, for screen readers: patches
+    templates_path: [book/_ext/patches/templates]
+    # Two settings below are patches too, headed like the files in book/_ext/patches (and
+    # checked alike).
+    #
+    # Fixes: pydata-sphinx-theme 0.17 sets navbar_persistent to its search button whenever
+    # the book does not set it, over sphinx-book-theme's empty default, so every page gets
+    # back a top bar (#pst-header) holding a second search button (the sidebar has one) and
+    # a second sidebar toggle; with the setting that bar is empty.
+    # Upstream: executablebooks/sphinx-book-theme#986 ("Mostly empty navbar displayed by
+    # default (with only a duplicate of the search bar in it)"), open; its fix,
+    # executablebooks/sphinx-book-theme#987, is open too.
+    # Remove when: a sphinx-book-theme release shows no top bar unless asked (#987); drop
+    # the setting and look at a page.
     html_theme_options: {navbar_persistent: []}
-    # A first visit (nothing stored yet) follows the reader's system light/dark setting;
-    # without this the theme logs "Got invalid theme mode" as a console error.
+    # Fixes: on a first visit (nothing stored yet) pydata-sphinx-theme sets the page's mode
+    # to default_mode, an empty string unless the book sets it, and then logs "Got invalid
+    # theme mode: . Resetting to auto." as a console error, which tests/browser allows on no
+    # page. With auto, a first visit follows the reader's system light/dark setting.
+    # Upstream: pydata/pydata-sphinx-theme#1635 ("Arriving on certain pages sometimes
+    # triggers the light theme"), the same message, closed in 2024 as fixed; yet layout.html
+    # still falls back to the empty default_mode in 0.17.1 and on main (fe3f573).
+    # Remove when: the theme's own default_mode is "auto" (or it accepts an empty one); drop
+    # the setting and let tests/browser check the console of a first visit.
     html_context: {default_mode: auto}
     # Every solution starts collapsed, with or without `:class: dropdown`.
     togglebutton_selector: ".toggle, .admonition.dropdown, div.solution"
