@@ -206,3 +206,43 @@ def test_fly_to_orbit_bad_input():
     with pytest.raises(TypeError, match="pitchover_angle_deg"):  # aimed, never given
         fly_to_orbit(FIRST, payload_mass=E.payload_mass, orbit_altitude=300e3, diameter=3.0,
                      pitchover_angle_deg=89.0)
+
+
+def test_the_margins_split_like_problem_13_2s_budget_with_the_right_signs():
+    # Issue 17, points 4 and 5. The first vehicle was sized for v_c,E(300) - v_rot + 2000
+    # (Curtis's mu). Flown, sum c ln n = v_I + drag + gravity - rotation gain. So, level at
+    # burnout h, its margin over circular speed there is
+    #   (2000 - drag - gravity) + (gain - v_rot) - (v_c(h) - v_c(300)) - (v_c,M - v_c,E)(300):
+    # the losses not spent and the extra rotation add, a burnout below 300 km costs margin.
+    from ascent_reference import level_pitchover, reference_ascent
+
+    stages = _tuples(FIRST)
+    ideal = _rocket_equation(FIRST, E.payload_mass)
+    v_rot = 7.292115e-5 * 6378e3 * math.cos(math.radians(LAT))
+    r_t = R_EARTH + 300e3
+    mu_shift = math.sqrt(MU / r_t) - math.sqrt(398_600e9 / r_t)
+
+    def fly(g0):
+        return reference_ascent(stages, E.payload_mass, 3.0, pitchover_angle_deg=g0,
+                                launch_latitude_deg=LAT)
+
+    flight = fly(level_pitchover(fly))
+    end = flight[-1]
+    losses = sum(s["drag_loss"] + s["gravity_loss"] for s in flight)
+    gain = end["inertial_speed"] + losses - ideal
+    r = R_EARTH + end["burnout_altitude"]
+    lower = math.sqrt(MU / r) - math.sqrt(MU / r_t)
+    margin = end["inertial_speed"] - math.sqrt(MU / r)
+    assert lower > 0  # circular speed is higher at the lower burnout: it costs margin
+    assert margin == pytest.approx((2e3 - losses) + (gain - v_rot) - lower - mu_shift,
+                                   abs=1e-6)
+    # issue 17's numbers (with Curtis's mu, so without the last term): 606, 12 and 97 m/s
+    assert (2e3 - losses, gain - v_rot) == pytest.approx((606, 12), abs=0.5)
+    assert math.sqrt(398_600e9 / r) - math.sqrt(398_600e9 / r_t) == pytest.approx(97, abs=0.5)
+    # Flown into the orbit, like for like: gross losses (drag, gravity, the climb on the
+    # coast) against the 2000 m/s, the rotation against v_rot
+    shot = fly_to_orbit(FIRST, payload_mass=E.payload_mass, orbit_altitude=300e3, diameter=3.0,
+                        launch_latitude_deg=LAT)
+    assert shot.margin == pytest.approx(
+        (2e3 - shot.gross_losses) + (shot.ascent.rotation_gain - v_rot) - mu_shift, abs=1e-6)
+    assert shot.net_losses == pytest.approx(shot.gross_losses - shot.ascent.rotation_gain)
