@@ -282,8 +282,11 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
     y_end = flight.phase_ends[-1][1]
     v_bo, gamma_bo, h_bo = y_end[0], y_end[1], y_end[3]
     r_bo = R_EARTH + h_bo
-    v_east, v_up = v_bo * math.cos(gamma_bo) + omega * r_bo, v_bo * math.sin(gamma_bo)
-    v_inertial = math.hypot(v_east, v_up)
+    if omega:
+        v_east, v_up = v_bo * math.cos(gamma_bo) + omega * r_bo, v_bo * math.sin(gamma_bo)
+        v_inertial, gamma_inertial = math.hypot(v_east, v_up), math.atan2(v_up, v_east)
+    else:  # no rotation: the state in space is the relative one, exactly (not to rounding)
+        v_inertial, gamma_inertial = v_bo, gamma_bo
     gain = v_inertial - v_bo + (y_end[6] if omega else 0.0)
     v_circ = math.sqrt(MU_EARTH / r_bo)
     return AscentResult(
@@ -294,7 +297,7 @@ def simulate_ascent(stages, *, payload_mass, diameter, drag_coefficient=0.5,
         ideal_delta_v=math.fsum(s.ideal_delta_v for s in per_stage),
         launch_latitude_deg=launch_latitude_deg, rotation_gain=gain,
         burnout_inertial_speed=v_inertial,
-        burnout_inertial_gamma_deg=math.atan2(v_up, v_east) / _DEG,
+        burnout_inertial_gamma_deg=gamma_inertial / _DEG,
         circular_speed=v_circ, orbit_speed_margin=v_inertial - v_circ,
     )
 
