@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from rocketlib import _flight
 from rocketlib._validation import (
@@ -33,6 +32,7 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.constants import G0, R_EARTH
+from rocketlib.integrators import bracketed_root
 from rocketlib.orbits import MU_EARTH, OMEGA_EARTH
 from rocketlib.staging import checked_coasts, checked_stages
 from rocketlib.tables import fixed
@@ -386,4 +386,4 @@ def pitchover_angle_for_ascent(stages, *, payload_mass, burnout_gamma_deg=0.0, *
                     f"below {high:.9f} deg falls back before the last burnout, and that one "
                     f"burns out at {miss_high + target:.4f} deg"
                 )
-    return brentq(miss, low, high, xtol=1e-12, rtol=1e-12)
+    return bracketed_root(miss, low, high, xtol=1e-12, rtol=1e-12)
