@@ -410,7 +410,6 @@ def test_figures_have_descriptive_alt(page):
     assert not bad, "figures without a descriptive alt text"
 
 
-EXPLORERS = ("gravity_turn_explorer", "payload_ratio_explorer", "stage_count_explorer")
 
 INSPECT_CONTROLS = """
 const rows = [...document.querySelectorAll(
@@ -434,11 +433,12 @@ def explorer_page(tmp_path_factory):
 
     from ipywidgets.embed import embed_minimal_html
 
-    from rocketlib import widgets
+    from rocketlib.widgets import EXPLORERS
+    from rocketlib.widgets.jupyter import ExplorerView
 
     folder = tmp_path_factory.mktemp("explorers")
     shutil.copytree(HTML_MANAGER, folder, dirs_exist_ok=True)
-    explorers = [getattr(widgets, name)() for name in EXPLORERS]
+    explorers = [ExplorerView(live.explorer()) for live in EXPLORERS.values()]
     embed_minimal_html(folder / "explorers.html", views=explorers, title="Explorers",
                        requirejs=False, embed_url="embed.js")
     httpd = http.server.ThreadingHTTPServer(
