@@ -33,8 +33,18 @@ $(STAMP): pyproject.toml $(LOCK)
 	$(BIN)/python -m pip check
 	touch $@
 
+# `make book LIVE=0`: the book without its live parts (no live figures, no JupyterLite),
+# built from a copy of _config.yml that sets the Sphinx value live_book to false.
+LIVE ?= 1
 book: $(STAMP)
+ifeq ($(LIVE),0)
+	mkdir -p _build
+	sed 's/^\(    live_book:\) true/\1 false/' _config.yml > _build/config-without-live.yml
+	$(BIN)/jupyter-book build . --config _build/config-without-live.yml --warningiserror --keep-going
+else
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
+endif
+
 
 # The same book with every solution removed (sphinx-exercise's hide_solutions).
 book-student: $(STAMP)

@@ -14,7 +14,11 @@ against the hashes pinned in ``pins.toml`` before it is used:
   JupyterLite) from PyPI, pinned by their sha256; rocketlib's own wheel is built from
   the working tree;
 * matplotlib's font cache, built under Pyodide in Node (``fontcache.mjs``, whose
-  output is deterministic), pinned by its sha256.
+  output is deterministic), pinned by its sha256;
+* the bytecode of the modules the live figures import (``bytecode.mjs``, under the
+  same Pyodide in Node): Pyodide's ``python_stdlib.zip`` with ``.pyc`` files added,
+  and the ``.pyc`` files of the packages' and rocketlib's modules; each is hash-based
+  and checked against its source's hash on import.
 
 Set ``PYODIDE_DIST`` to the directory of an official Pyodide 0.27.7 release (the
 unpacked ``pyodide-0.27.7.tar.bz2``) to take the core and the package files from
@@ -323,6 +327,61 @@ def _font_cache(dest: Path, official: dict) -> str | None:
     return cached.name
 
 
+def _bytecode(dest: Path, official: dict) -> dict | None:
+    """The bytecode of what the live figures import, built under Pyodide in Node and cached.
+
+    ``bytecode.mjs`` compiles it (several seconds), so it is kept in the cache under a key of
+    everything it is made from: the runtime's lock, the packages' files, rocketlib's
+    sources. Each ``.pyc`` is hash-based and checked, so Python uses it only for the source
+    it was compiled from. The same run finds the packages of which a module is imported;
+    ``load`` lists their files with the lock's sha256, what the worker loads. None where
+    Node is missing (the live figures then load the whole closure and compile their
+    modules in the reader's browser).
+    """
+    digest = hashlib.sha256(PINS["pyodide"]["files"]["pyodide-lock.json"].encode())
+    for key in closure(PINS["book"]["pyodide_packages"], official["packages"]):
+        digest.update(official["packages"][key]["sha256"].encode())
+    for source in sorted((ROOT / "rocketlib").rglob("*.py")):
+        digest.update(source.relative_to(ROOT).as_posix().encode() + source.read_bytes())
+    digest.update((HERE / "bytecode.mjs").read_bytes())
+    cached = CACHE / "bytecode" / digest.hexdigest()[:16]
+    names = {"stdlib": "live-stdlib.zip", "site": "live-bytecode.zip"}
+    if not all((cached / name).is_file() for name in [*names.values(), "live-packages.json"]):
+        if shutil.which("node") is None:
+            return None
+        with tempfile.TemporaryDirectory() as tmp:
+            done = subprocess.run(["node", str(HERE / "bytecode.mjs"), str(dest), tmp],
+                                  capture_output=True, text=True)
+            if done.returncode:
+                raise RuntimeError(f"compiling the live figures' bytecode failed:\n"
+                                   f"{done.stderr[-1500:]}")
+            shutil.rmtree(cached, ignore_errors=True)
+            shutil.copytree(tmp, cached)
+    for name in names.values():
+        shutil.copy2(cached / name, dest / name)
+    used = json.loads((cached / "live-packages.json").read_text(encoding="utf-8"))
+    load = [{"file": official["packages"][key]["file_name"],
+             "sha256": official["packages"][key]["sha256"]} for key in used]
+    return {**names, "load": load}
+
+
+def stamp(dest: Path) -> dict:
+    """Give ``dest``'s manifest the id of its files (``build``) and their size (``bytes``).
+
+    The worker keeps what it fetches in Cache Storage under this id: a new build, with any
+    file changed, starts a new cache and drops the old one.
+    """
+    manifest = json.loads((dest / "manifest.json").read_text(encoding="utf-8"))
+    files = sorted(p for p in dest.rglob("*") if p.is_file() and p.name != "manifest.json")
+    digest = hashlib.sha256()
+    for path in files:
+        digest.update(path.relative_to(dest).as_posix().encode() + sha256(path).encode())
+    manifest["build"] = digest.hexdigest()[:16]
+    manifest["bytes"] = sum(p.stat().st_size for p in files)
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    return manifest
+
+
 def assemble(dest: Path, tests: bool = False) -> dict:
     """Copy the verified closure into ``dest`` (pyodide/ and wheels/) and describe it.
 
@@ -362,9 +421,10 @@ def assemble(dest: Path, tests: bool = False) -> dict:
     }
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["fontcache"] = _font_cache(dest, official)
-    manifest["bytes"] = sum(p.stat().st_size for p in dest.rglob("*") if p.is_file())
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
-    return manifest
+    manifest["bytecode"] = _bytecode(dest, official)
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    return stamp(dest)
 
 
 def main() -> int:
