@@ -345,8 +345,8 @@ def _bytecode(dest: Path, official: dict) -> dict | None:
         digest.update(source.relative_to(ROOT).as_posix().encode() + source.read_bytes())
     digest.update((HERE / "bytecode.mjs").read_bytes())
     cached = CACHE / "bytecode" / digest.hexdigest()[:16]
-    names = {"stdlib": "live-stdlib.zip", "site": "live-bytecode.zip"}
-    if not all((cached / name).is_file() for name in [*names.values(), "live-packages.json"]):
+    files = {"stdlib": "live-stdlib.zip", "site": "live-bytecode.zip"}
+    if not all((cached / name).is_file() for name in [*files.values(), "live-packages.json"]):
         if shutil.which("node") is None:
             return None
         with tempfile.TemporaryDirectory() as tmp:
@@ -357,12 +357,12 @@ def _bytecode(dest: Path, official: dict) -> dict | None:
                                    f"{done.stderr[-1500:]}")
             shutil.rmtree(cached, ignore_errors=True)
             shutil.copytree(tmp, cached)
-    for name in names.values():
-        shutil.copy2(cached / name, dest / name)
+    for name in files.values():  # beside the files they were compiled from
+        shutil.copy2(cached / name, dest / "pyodide" / name)
     used = json.loads((cached / "live-packages.json").read_text(encoding="utf-8"))
     load = [{"file": official["packages"][key]["file_name"],
              "sha256": official["packages"][key]["sha256"]} for key in used]
-    return {**names, "load": load}
+    return {**{kind: f"pyodide/{name}" for kind, name in files.items()}, "load": load}
 
 
 def stamp(dest: Path) -> dict:
@@ -394,9 +394,9 @@ def assemble(dest: Path, tests: bool = False) -> dict:
     official = lock()
     names = closure(PINS["book"]["pyodide_packages"], official["packages"])
     shipped = _shipped(official["packages"])
+    shutil.rmtree(dest, ignore_errors=True)  # nothing of an earlier runtime stays behind
     pyodide_dir, wheel_dir = dest / "pyodide", dest / "wheels"
     for d in (pyodide_dir, wheel_dir):
-        shutil.rmtree(d, ignore_errors=True)
         d.mkdir(parents=True)
     for name in PINS["pyodide"]["files"]:
         if name != "pyodide-lock.json":

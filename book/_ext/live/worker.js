@@ -51,6 +51,9 @@ async function cachedFetch(resource, options = {}) {
 }
 
 async function manifestAndCache() {
+  if (!self.caches) { // Cache Storage is for secure origins (HTTPS, localhost) only
+    return (await networkFetch(new URL("manifest.json", base), { cache: "no-cache" })).json();
+  }
   let manifest;
   try {
     manifest = await (await networkFetch(new URL("manifest.json", base), { cache: "no-cache" })).json();
@@ -81,6 +84,12 @@ async function start() {
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
   const steps = 4;
   progress(0, steps, `Loading Python (Pyodide ${manifest.pyodide})`);
+  const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
+  const later = { // fetched while Python starts
+    bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
+    fontlist: manifest.fontcache && text(manifest.fontcache),
+    host: text("host.py"),
+  };
   await script("pyodide/pyodide.js");
   await script("pyodide/pyodide.asm.js");
   pyodide = await loadPyodide({
@@ -100,25 +109,23 @@ async function start() {
   const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, "Loading numpy and matplotlib"); };
   self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
   progress(1, steps, "Loading numpy and matplotlib");
-  await pyodide.loadPackage(load, { messageCallback: () => {} });
-  await pyodide.loadPackage(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href),
+  await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
     { messageCallback: () => {} });
   self.fetch = cachedFetch;
   const t2 = performance.now();
   progress(2, steps, "Starting rocketlib");
   if (manifest.bytecode) { // compiled once at build time, checked against each source's hash
-    const zip = await (await cachedFetch(new URL(manifest.bytecode.site, base))).arrayBuffer();
-    pyodide.unpackArchive(zip, "zip", { extractDir: "/" });
+    pyodide.unpackArchive(await later.bytecode, "zip", { extractDir: "/" });
   }
   if (manifest.fontcache) { // matplotlib's font cache, built at build time (seconds here)
-    pyodide.globals.set("fontlist", await (await cachedFetch(new URL(manifest.fontcache, base))).text());
+    pyodide.globals.set("fontlist", await later.fontlist);
     pyodide.runPython(`import importlib.util, os
 with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_locations[0],
                        "fontlist.json"), "w") as f:
     f.write(fontlist)
 del fontlist`);
   }
-  const source = await (await cachedFetch(new URL("host.py", base))).text();
+  const source = await later.host;
   const module = pyodide.runPython(
     `import types\nm = types.ModuleType("live_host")\nexec(${JSON.stringify(source)}, m.__dict__)\nm`);
   host = module.Host();
