@@ -144,6 +144,7 @@ def test_controls_are_plain_data_in_their_own_units():
     assert all(len(c["label"].strip()) >= 3 for c in described.values())
 
 
+@pytest.mark.skipif(sys.platform == "emscripten", reason="no subprocesses under Pyodide")
 def test_the_live_path_imports_no_widget_toolkit_no_scipy_no_pyplot():
     # What the live book runs in the reader's browser: the registry, an explorer, a frame.
     code = ("import sys\n"

@@ -8,7 +8,9 @@ on a Node.js GitHub still supports, and the runner image's own Chrome.
 import re
 from pathlib import Path
 
-import yaml
+import pytest
+
+yaml = pytest.importorskip("yaml")  # the build has it, not the Pyodide of make test-live
 
 WORKFLOW = Path(__file__).resolve().parents[1] / ".github" / "workflows" / "book.yml"
 FLOW = yaml.safe_load(WORKFLOW.read_text(encoding="utf-8"))

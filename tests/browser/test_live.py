@@ -47,6 +47,16 @@ CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
 CHROMEDRIVER = Path(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
 PREFIX = "/course/"
 LIVE = HTML / "_static" / "live" / "manifest.json"
+AXE = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"  # make browser
+# axe-core on the live figures' boxes only (the pages themselves: tests/browser/test_browser.py)
+RUN_AXE = """
+const done = arguments[arguments.length - 1];
+axe.run({include: [...document.querySelectorAll('.live-figure')]},
+        {resultTypes: ['violations'], preload: false})
+  .then((r) => done(r.violations.filter((v) => ['serious', 'critical'].includes(v.impact))
+    .map((v) => ({id: v.id, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5)}))),
+        (error) => done([{id: 'axe failed', nodes: [String(error)]}]));
+"""
 PAGES = {"13.3": "book/13_4_rocket_performance.html", "13.4": "book/13_5_restricted_staging.html",
          "13.8": "book/13_5_restricted_staging.html"}
 NUMBERS = {live.number: figure_id for figure_id, live in EXPLORERS.items()}
@@ -305,6 +315,9 @@ def test_figs_13_4_and_13_8_share_one_python_and_read_off_on_the_axis(browser, s
         browser.execute_script("arguments[0].scrollIntoView({block: 'end'})", box)
         fig_13_4.after(box.click)
     assert "Choose at least one structural ratio." in fig_13_4.readout()
+    if AXE.exists():  # both figures live: their controls, readouts and messages
+        browser.execute_script(AXE.read_text())
+        assert browser.execute_async_script(RUN_AXE) == []
 
 
 @needs_all
