@@ -469,9 +469,13 @@ def test_explorer_controls_fit_and_move_from_the_keyboard(explorer_page, browser
         if browser.switch_to.active_element == handle:
             break
     assert browser.switch_to.active_element == handle, "Tab does not reach the first slider"
-    before = handle.get_attribute("aria-valuenow")
+    # The first slider is the pitchover tilt's, logarithmic: a key moves it 0.005 of a decade,
+    # and aria-valuenow shows the exponent to one decimal; the readout shows the tilt itself.
+    readout = handle.find_element(By.XPATH, "./ancestor::div[contains(@class,'widget-slider')]"
+                                  "//*[contains(@class,'widget-readout')]")
+    before = readout.text
     browser.switch_to.active_element.send_keys(Keys.ARROW_RIGHT)
-    assert handle.get_attribute("aria-valuenow") != before
+    assert readout.text != before
 
 
 # Upstream, in ipywidgets 8.1 / html-manager 1.0, not in our widgets: the sliders
