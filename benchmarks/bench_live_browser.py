@@ -110,6 +110,11 @@ def click(driver, figure_id):
     seconds = time.perf_counter() - started
     if not box.find_elements(By.CSS_SELECTOR, ".live-controls input"):
         raise RuntimeError(f"{figure_id} did not start: {box.text}")
+    phases = box.get_attribute("data-live-start")  # today's page says where the time went
+    if phases:
+        print(f"  {figure_id}: {seconds:.1f} s, " + ", ".join(
+            f"{k} {v / 1e3:.1f} s" for k, v in json.loads(phases).items() if k != "warm"),
+            file=sys.stderr)
     return seconds, box
 
 
