@@ -14,16 +14,28 @@ Beside the physics: ``rocketlib.examples`` (the chapter's vehicles and data sets
 """
 
 from rocketlib._validation import InfeasibleDesignError
-from rocketlib.ascent import AscentResult, AscentStage, pitchover_angle_for_ascent, simulate_ascent
+from rocketlib.ascent import (
+    AscentResult,
+    AscentStage,
+    OrbitInsertion,
+    fly_to_orbit,
+    pitchover_angle_for_ascent,
+    simulate_ascent,
+)
 from rocketlib.atmosphere import density, mach_number, pressure, speed_of_sound
 from rocketlib.constants import ATM, G0, R_EARTH, RHO0, SCALE_HEIGHT
 from rocketlib.integrators import rkf45
 from rocketlib.lagrange import ConstrainedExtremum, extrema_on_circle
 from rocketlib.orbits import (
+    MIN_PERIGEE_ALTITUDE,
     MU_EARTH,
+    MU_MODEL,
     OMEGA_EARTH,
+    OsculatingOrbit,
     circular_orbit_speed,
+    hohmann_completion,
     launch_delta_v,
+    osculating_orbit,
     surface_rotation_speed,
 )
 from rocketlib.performance import (
@@ -95,7 +107,9 @@ __all__ = [
     "AscentStage",
     "ATM",
     "G0",
+    "MIN_PERIGEE_ALTITUDE",
     "MU_EARTH",
+    "MU_MODEL",
     "OMEGA_EARTH",
     "R_EARTH",
     "RHO0",
@@ -105,8 +119,10 @@ __all__ = [
     "GravityTurnResult",
     "InfeasibleDesignError",
     "OptimalStagingResult",
+    "OrbitInsertion",
     "OrbitSizingResult",
     "OrbitSizingStep",
+    "OsculatingOrbit",
     "RestrictedStagingResult",
     "RoundTripResult",
     "SoundingRocketResult",
@@ -124,7 +140,9 @@ __all__ = [
     "exhaust_velocity",
     "extrema_on_circle",
     "flight_path_angle_rate",
+    "fly_to_orbit",
     "gravity",
+    "hohmann_completion",
     "launch_delta_v",
     "mach_number",
     "mass_flow_rate",
@@ -132,6 +150,7 @@ __all__ = [
     "lagrange_speed",
     "lagrange_speed_slope",
     "optimal_staging",
+    "osculating_orbit",
     "payload_for_delta_v",
     "payload_ratio",
     "pitchover_angle_for",

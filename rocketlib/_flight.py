@@ -45,7 +45,10 @@ _ATOL_VERTICAL_H = 1e-9
 
 
 def gravity(h):
-    """g0 / (1 + h/R_E)^2, Eq. (1.36), for a float or an array h [m]; unchecked."""
+    """g0 / (1 + h/R_E)^2, Eq. (1.36), for a float or an array h [m]; unchecked.
+
+    The field of mu = g0 R_E^2, :data:`rocketlib.orbits.MU_MODEL`.
+    """
     return G0 / (1 + h / R_EARTH) ** 2
 
 
@@ -225,7 +228,9 @@ def fly(phases, pitchover_altitude, gamma0):
                     sol = dop853(phase.turn_rates, (t, phase.t_end), state, rtol=_RTOL,
                                  atol=atol_turn, first_step=step,
                                  events=((ground_turn, -1), (stalled, -1)))
-                except (ValueError, ZeroDivisionError):  # v = 0 met in a stage of a step
+                except (ValueError, ZeroDivisionError, OverflowError):
+                    # v = 0 met in a stage of a step (near it the turn rate, ~ 1 / v, throws
+                    # the stage's trial state far off, e.g. thousands of km underground)
                     sol = None
                 if sol is None or sol.event == 1:
                     when = t if sol is None else sol.t_end

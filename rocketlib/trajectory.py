@@ -71,7 +71,8 @@ def gravity(altitude):
     Returns
     -------
     float or numpy.ndarray
-        g = g0 / (1 + h/R_E)^2 [m/s^2].
+        g = g0 / (1 + h/R_E)^2 [m/s^2], the inverse-square field mu / (R_E + h)^2 of
+        mu = g0 R_E^2 (:data:`rocketlib.orbits.MU_MODEL`).
 
     Examples
     --------

@@ -10,15 +10,14 @@ from scipy.integrate import solve_ivp
 
 from rocketlib import (
     G0,
-    MU_EARTH,
+    MU_MODEL,
     R_EARTH,
     InfeasibleDesignError,
     Stage,
-    circular_orbit_speed,
+    hohmann_completion,
     pitchover_angle_for_ascent,
     simulate_ascent,
     simulate_gravity_turn,
-    size_for_orbit,
     staged_delta_v,
     staged_sounding_rocket,
     surface_rotation_speed,
@@ -194,7 +193,16 @@ def test_delta_v_budget_closes(latitude):
     assert math.fsum(s.drag_loss for s in r.stages) == pytest.approx(r.drag_loss, rel=1e-12)
 
 
-def test_targeted_ascent_burns_out_horizontal_and_is_compared_with_circular_speed():
+def _elements(h, v, gamma_deg, mu):
+    """(a, e, perigee altitude, apogee altitude) from the energy and the angular momentum."""
+    r = R_EARTH + h
+    energy, momentum = v * v / 2 - mu / r, r * v * math.cos(math.radians(gamma_deg))
+    a = -mu / (2 * energy)
+    e = math.sqrt(1 + 2 * energy * momentum**2 / mu**2)
+    return a, e, a * (1 - e) - R_EARTH, a * (1 + e) - R_EARTH
+
+
+def test_targeted_ascent_burns_out_horizontal_and_is_judged_by_its_orbit():
     lat = PROBLEM_13_2.latitude_deg
     gamma0 = pitchover_angle_for_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT,
                                         launch_latitude_deg=lat)
@@ -203,16 +211,95 @@ def test_targeted_ascent_burns_out_horizontal_and_is_compared_with_circular_spee
     ref = reference_ascent(_as_tuples(TWO_STAGES), _M_PL, **FLIGHT, launch_latitude_deg=lat,
                            pitchover_angle_deg=gamma0)[-1]
     assert abs(ref["inertial_gamma_deg"]) < 1e-5  # horizontal in space, independently
-    v_c = math.sqrt(MU_EARTH / (R_EARTH + ref["burnout_altitude"]))
+    # one mu: the field the equations integrate, g0 R_E^2
+    v_c = math.sqrt(G0 * R_EARTH**2 / (R_EARTH + ref["burnout_altitude"]))
     assert r.circular_speed == pytest.approx(v_c, rel=1e-9)
     assert r.orbit_speed_margin == pytest.approx(ref["inertial_speed"] - v_c, abs=1e-2)
-    assert r.in_orbit == (ref["inertial_speed"] >= v_c)
+    a, e, perigee, apogee = _elements(ref["burnout_altitude"], ref["inertial_speed"],
+                                      ref["inertial_gamma_deg"], G0 * R_EARTH**2)
+    assert r.orbit.semi_major_axis == pytest.approx(a, rel=1e-7)
+    assert r.orbit.eccentricity == pytest.approx(e, abs=1e-7)
+    assert r.orbit.perigee_altitude == pytest.approx(perigee, abs=5.0)
+    assert r.orbit.apogee_altitude == pytest.approx(apogee, abs=5.0)
+    # an orbit only if its perigee clears the stated minimum
+    assert r.min_perigee_altitude == 150e3
+    assert r.in_orbit == (e < 1 and perigee >= 150e3)
+    low = simulate_ascent(TWO_STAGES, payload_mass=_M_PL, **FLIGHT, launch_latitude_deg=lat,
+                          pitchover_angle_deg=gamma0, min_perigee_altitude=perigee - 1e3)
+    assert low.in_orbit == (e < 1)
     # Burning out horizontal, the vehicle keeps nearly all of the ground's eastward speed,
     # omega R_E cos(phi) = 408 m/s, as the chapter's budget credits it (a little more: the
     # ground's speed grows with the radius, and the centrifugal term adds along the way).
     v_rot = surface_rotation_speed(lat)
     assert v_rot < r.rotation_gain < 1.1 * v_rot
-    assert "circular" in r.summary()
+    assert "circular" in r.summary() and "orbit" in r.summary()
+    # the sampled inertial speed and angle end at the burnout's
+    assert r.inertial_speed[-1] == pytest.approx(r.burnout_inertial_speed, rel=1e-12)
+    assert r.inertial_gamma_deg[-1] == pytest.approx(r.burnout_inertial_gamma_deg, abs=1e-9)
+    assert r.inertial_speed[0] == pytest.approx(surface_rotation_speed(lat), rel=1e-12)
+
+
+# Issue 17 re-checked the first flight of the page "To orbit": Example 13.7's stages sized for
+# Problem 13.2's budget, thrust-to-weight 1.4 / 1.0 / 0.8, 3 m across, due east from 28.5 deg,
+# aimed at a level burnout: gamma_0 = 89.628434 deg, burnout at 135.2897 km, v_I - v_c =
+# 520.718 m/s with MU_EARTH; its orbit 135 x 2213 km, e = 0.1376; against 300 km (a Hohmann
+# completion) 424 m/s.
+def _first_vehicle():
+    e = EXAMPLE_13_7
+    budget = (math.sqrt(398_600e9 / 6678e3)
+              - 7.292115e-5 * 6378e3 * math.cos(math.radians(28.5)) + 2e3)
+    from rocketlib import optimal_staging
+
+    d = optimal_staging(budget, isp=e.isp, structural_ratio=e.structural_ratio,
+                        payload_mass=e.payload_mass)
+    return [(mp, me, isp, tw * m0 * G0) for mp, me, isp, tw, m0 in zip(
+        d.propellant_masses, d.empty_masses, e.isp, (1.4, 1.0, 0.8), d.initial_masses,
+        strict=True)]
+
+
+def test_the_first_flight_of_to_orbit_as_issue_17_rechecked_it():
+    from ascent_reference import level_pitchover
+
+    e, lat = EXAMPLE_13_7, PROBLEM_13_2.latitude_deg
+    stages = _first_vehicle()
+
+    def fly(g0):
+        return reference_ascent(stages, e.payload_mass, 3.0, pitchover_angle_deg=g0,
+                                launch_latitude_deg=lat)
+
+    gamma0 = level_pitchover(fly)
+    ref = fly(gamma0)[-1]
+    assert gamma0 == pytest.approx(89.628434, abs=5e-7)
+    assert ref["burnout_altitude"] / 1e3 == pytest.approx(135.2897, abs=5e-5)
+    h, v = ref["burnout_altitude"], ref["inertial_speed"]
+    assert v - math.sqrt(398_600e9 / (R_EARTH + h)) == pytest.approx(520.718, abs=5e-4)
+    _, ecc, perigee, apogee = _elements(h, v, 0.0, 398_600e9)
+    assert (perigee / 1e3, apogee / 1e3, ecc) == pytest.approx((135.29, 2213, 0.1376), abs=0.5)
+    assert ecc == pytest.approx(0.1376, abs=5e-5)
+    r_t = R_EARTH + 300e3
+
+    def hohmann(mu):  # perigee speed of the r x r_t ellipse, then circular at r_t
+        r = R_EARTH + h
+        v_1 = math.sqrt(2 * mu * r_t / (r * (r + r_t)))
+        return (v - v_1) - (math.sqrt(mu / r_t) - v_1 * r / r_t)
+
+    assert hohmann(398_600e9) == pytest.approx(424, abs=0.5)
+    # ours, in the model's own field, against the same reference flight
+    ours = simulate_ascent([Stage(*s[:3], thrust=s[3]) for s in stages],
+                           payload_mass=e.payload_mass, diameter=3.0, launch_latitude_deg=lat,
+                           pitchover_angle_deg=pitchover_angle_for_ascent(
+                               [Stage(*s[:3], thrust=s[3]) for s in stages],
+                               payload_mass=e.payload_mass, diameter=3.0,
+                               launch_latitude_deg=lat))
+    mu = G0 * R_EARTH**2
+    _, ecc_m, perigee_m, apogee_m = _elements(h, v, 0.0, mu)
+    assert ours.orbit.eccentricity == pytest.approx(ecc_m, abs=1e-6)
+    assert ours.orbit.apogee_altitude == pytest.approx(apogee_m, abs=50.0)
+    assert ours.orbit_speed_margin == pytest.approx(v - math.sqrt(mu / (R_EARTH + h)), abs=0.01)
+    assert not ours.in_orbit  # its perigee, the burnout point, is below 150 km
+    assert -hohmann_completion(ours.burnout_altitude, speed=ours.burnout_inertial_speed,
+                               orbit_altitude=300e3, mu=MU_MODEL) == pytest.approx(
+        hohmann(mu), abs=0.01)
 
 
 def test_example_13_3_alone_cannot_reach_orbit():
@@ -226,8 +313,11 @@ def test_example_13_3_alone_cannot_reach_orbit():
     assert r.burnout_gamma_deg == pytest.approx(0.0, abs=1e-7)
     assert r.burnout_altitude < 800e3
     ideal = v.isp * G0 * math.log(v.mass_ratio)
-    assert r.orbit_speed_margin < ideal - math.sqrt(MU_EARTH / (R_EARTH + r.burnout_altitude)) < 0
+    v_c = math.sqrt(G0 * R_EARTH**2 / (R_EARTH + r.burnout_altitude))
+    assert r.orbit_speed_margin < ideal - v_c < 0
     assert not r.in_orbit
+    assert r.orbit.apogee_altitude == pytest.approx(r.burnout_altitude, abs=1.0)  # level, slow
+    assert r.orbit.perigee_altitude < 0  # its orbit meets the ground
 
 
 @pytest.mark.parametrize(
@@ -290,52 +380,3 @@ def test_pitchover_angle_for_ascent_bad_input():
     with pytest.raises(ValueError, match="burnout_gamma_deg must be in"):
         pitchover_angle_for_ascent(TWO_STAGES, payload_mass=_M_PL, burnout_gamma_deg=90.0,
                                    **FLIGHT)
-
-
-def test_size_for_orbit_closes_the_loop_for_example_13_7():
-    # Example 13.7's stage technology (Isp 400/350/300 s, eps 0.10/0.15/0.20, 5 t payload),
-    # sized first by Problem 13.2's budget (300 km, 28.5 deg, 2 km/s of losses), then by what
-    # its flights cost, until a horizontal burnout at circular speed.
-    e, p = EXAMPLE_13_7, PROBLEM_13_2
-    sizing = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
-                            payload_mass=e.payload_mass, thrust_to_weight=[1.4, 1.0, 0.8],
-                            diameter=3.0, launch_latitude_deg=p.latitude_deg,
-                            orbit_altitude=p.orbit_altitude, assumed_losses=p.losses)
-    assert sizing.converged and 2 <= len(sizing.steps) <= 12
-    first = sizing.steps[0]
-    assert first.required_delta_v == pytest.approx(
-        circular_orbit_speed(300e3) - surface_rotation_speed(28.5) + 2e3, rel=1e-12)
-    for step, after in zip(sizing.steps, sizing.steps[1:], strict=False):
-        # each stack gives exactly the speed it was sized for, Eq. (13.86) ...
-        stages = [Stage(s.propellant_mass, s.empty_mass, s.isp) for s in step.stages]
-        assert staged_delta_v(stages, payload_mass=e.payload_mass) == pytest.approx(
-            step.required_delta_v, rel=1e-9)
-        # ... and the next is sized for the shortfall (or excess) of its flight (to the
-        # closure of the flight's Delta-v budget, test_delta_v_budget_closes)
-        assert after.required_delta_v == pytest.approx(
-            step.required_delta_v - step.ascent.orbit_speed_margin, rel=1e-9)
-    final = sizing.final.ascent
-    assert abs(final.orbit_speed_margin) <= 1.0
-    assert abs(final.burnout_inertial_gamma_deg) < 1e-6
-    # thrusts kept at the given thrust-to-weight of each stage's ignition mass
-    for s, tw, m0 in zip(sizing.final.stages, (1.4, 1.0, 0.8),
-                         sizing.final.design.initial_masses, strict=True):
-        assert s.thrust == pytest.approx(tw * m0 * G0, rel=1e-12)
-    assert "v - v_c [m/s]" in sizing.summary()
-
-
-@pytest.mark.parametrize(
-    ("change", "message"),
-    [
-        (dict(thrust_to_weight=[1.4, 1.0]), "thrust_to_weight must have one entry per stage"),
-        (dict(thrust_to_weight=[1.0, 1.0, 1.0]), r"thrust_to_weight\[0\] must be > 1"),
-        (dict(thrust_to_weight=[1.4, 0.0, 1.0]), r"thrust_to_weight\[1\] must be > 0"),
-        (dict(tolerance=0.0), "tolerance must be > 0"),
-    ],
-)
-def test_size_for_orbit_bad_input(change, message):
-    e = EXAMPLE_13_7
-    args = {**dict(structural_ratio=e.structural_ratio, payload_mass=e.payload_mass,
-                   thrust_to_weight=[1.4, 1.0, 0.8], diameter=3.0), **change}
-    with pytest.raises(ValueError, match=message):
-        size_for_orbit(e.isp, **args)

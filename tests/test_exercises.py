@@ -193,47 +193,86 @@ def _independent(exercise_id):
         # y^2 + 2 eta x = 0 there (Eq. 13.66), eta = -(2/3) / (2/sqrt 3) = -1/sqrt 3
         return {"f_max": 2 / (3 * math.sqrt(3)), "f_min": -2 / (3 * math.sqrt(3)),
                 "eta": -1 / math.sqrt(3)}
-    if exercise_id in ("EO.1", "EO.2"):
+    if exercise_id.startswith("EO."):
         return _independent_orbit(exercise_id)
     raise KeyError(exercise_id)
 
 
-def _independent_orbit(exercise_id):
-    """The page "To orbit": flights by the Cartesian references, aimed by a root search."""
-    from ascent_reference import reference_ascent
+def _optimal_stages(delta_v, isp, eps, payload):
+    """Eqs. (13.86)-(13.90) by hand: (propellant, empty, initial mass) of each stage, stage 1
+    first. n_i = (c_i eta - 1) / (c_i eps_i eta) with eta from sum c_i ln n_i = delta_v."""
     from scipy.optimize import brentq
 
-    from rocketlib import optimal_staging
+    c = [i * G0 for i in isp]
 
-    if exercise_id == "EO.2":  # Example 13.3 as the text states it, aimed at the horizon
-        v = examples.EXAMPLE_13_3
-        inputs = dict(m0=v.m0, thrust=v.thrust, isp=v.isp, mass_ratio=v.mass_ratio,
-                      diameter=v.diameter)
-        gamma0 = brentq(lambda g: reference_gravity_turn(**inputs, pitchover_angle_deg=g)[
-            "burnout_gamma_deg"], 89.7, 89.85, xtol=1e-10)
-        r = reference_gravity_turn(**inputs, pitchover_angle_deg=gamma0)
-        v_c = math.sqrt(398_600e9 / (6378e3 + r["burnout_altitude"]))
-        return {"gamma0": gamma0, "shortfall": v_c - r["burnout_speed"]}
-    # EO.1: Example 13.7's stages sized (13.6) for Problem 13.2's budget
+    def ratios(eta):
+        return [(ci * eta - 1) / (ci * ei * eta) for ci, ei in zip(c, eps, strict=True)]
+
+    eta = brentq(lambda x: sum(ci * math.log(n) for ci, n in zip(c, ratios(x), strict=True))
+                 - delta_v, 1 / min(c) * (1 + 1e-12), 1.0, xtol=1e-16, rtol=1e-15)
+    stages, above = [], payload
+    for n, e in reversed(list(zip(ratios(eta), eps, strict=True))):
+        step = above * (n - 1) / (1 - n * e)  # n = (step + above) / (e step + above)
+        stages.insert(0, ((1 - e) * step, e * step, step + above))
+        above += step
+    return stages
+
+
+def _reference_sizing(latitude=28.5, orbit_altitude=300e3, tw=(1.4, 1.0, 0.8)):
+    """The page's sizing loop, by the Cartesian reference and the staging written out."""
+    from ascent_reference import reference_mission
+
     e = examples.EXAMPLE_13_7
-    budget = (math.sqrt(398_600e9 / 6678e3) - 7.292115e-5 * 6378e3 * math.cos(math.radians(28.5))
-              + 2e3)
-    design = optimal_staging(budget, isp=e.isp, structural_ratio=e.structural_ratio,
-                             payload_mass=e.payload_mass)
-    stages = [(mp, me, isp, tw * m0 * G0) for mp, me, isp, tw, m0 in zip(
-        design.propellant_masses, design.empty_masses, e.isp, (1.4, 1.0, 0.8),
-        design.initial_masses, strict=True)]
+    delta_v = (math.sqrt(398_600e9 / (6378e3 + orbit_altitude))
+               - 7.292115e-5 * 6378e3 * math.cos(math.radians(latitude)) + 2e3)
+    for _ in range(12):
+        design = _optimal_stages(delta_v, e.isp, e.structural_ratio, e.payload_mass)
+        stages = [(mp, me, isp, t * m0 * G0)
+                  for (mp, me, m0), isp, t in zip(design, e.isp, tw, strict=True)]
+        flown = reference_mission(stages, e.payload_mass, 3.0, orbit_altitude, latitude)
+        if 0 <= flown["margin"] <= 0.1:
+            return stages, flown
+        delta_v -= flown["margin"] - 0.05
+    raise AssertionError("no convergence")
 
-    def fly(gamma0):
-        return reference_ascent(stages, e.payload_mass, 3.0, pitchover_angle_deg=gamma0,
-                                launch_latitude_deg=28.5)
 
-    gamma0 = brentq(lambda g: fly(g)[-1]["inertial_gamma_deg"], 89.3, 89.9, xtol=1e-10)
-    flight = fly(gamma0)
-    last = flight[-1]
-    v_c = math.sqrt(398_600e9 / (6378e3 + last["burnout_altitude"]))
-    return {"losses": sum(s["drag_loss"] + s["gravity_loss"] for s in flight),
-            "speed_margin": last["inertial_speed"] - v_c}
+def _independent_orbit(exercise_id):
+    """The page "To orbit": missions flown by the Cartesian reference, ascent_reference.py."""
+    from ascent_reference import reference_mission
+    from scipy.optimize import brentq
+
+    if exercise_id == "EO.1":  # Problem 13.2's stages, thrusts set at 114,000 kg and kept
+        stages = [(900e3, 150e3, 290.0, 1.4 * (114e3 + 1_680e3) * G0),
+                  (600e3, 30e3, 450.0, 1.2 * (114e3 + 630e3) * G0)]
+
+        def margin(payload):
+            return reference_mission(stages, payload, 8.0, 300e3, 28.5)["margin"]
+
+        return {"margin": margin(114e3),
+                "payload": brentq(margin, 100e3, 114e3, xtol=5.0)}
+    payload = examples.EXAMPLE_13_7.payload_mass
+    if exercise_id == "EO.2":  # a liftoff thrust-to-weight of 2.0
+        stages, flown = _reference_sizing(tw=(2.0, 1.0, 0.8))
+        return {"liftoff_mass": payload + sum(mp + me for mp, me, _, _ in stages),
+                "drag_loss": flown["drag_loss"]}
+    if exercise_id == "EO.3":  # from Kourou, 5.2 deg
+        stages, flown = _reference_sizing(latitude=5.2)
+        # the rotation gain closes the budget of the flight to cutoff: v_I + drag loss +
+        # gravity loss - its ideal speed gain (all the stages' less what was kept)
+        ideal, m = 0.0, payload + sum(mp + me for mp, me, _, _ in stages)
+        for mp, me, isp, _ in stages:
+            ideal += isp * G0 * math.log(m / (m - mp))
+            m -= mp + me
+        cut = flown["states"][-1]
+        gain = (cut["inertial_speed"] + flown["drag_loss"] + flown["gravity_loss"]
+                - (ideal - flown["reserve_delta_v"]))
+        return {"liftoff_mass": payload + sum(mp + me for mp, me, _, _ in stages),
+                "rotation_gain": gain}
+    if exercise_id == "EO.4":  # to 500 km
+        stages, flown = _reference_sizing(orbit_altitude=500e3)
+        return {"liftoff_mass": payload + sum(mp + me for mp, me, _, _ in stages),
+                "apogee_burn": flown["needed"]}
+    raise KeyError(exercise_id)
 
 
 IDS = list(EXERCISES)
@@ -451,7 +490,7 @@ def test_registry_and_results_are_read_only():
 def test_tolerance_texts():
     parts = {p.name: p for e in EXERCISES.values() for p in e.parts}
     assert parts["pitchover_angle"].tolerance_text == "within 0.001 deg"
-    assert parts["speed_margin"].tolerance_text == "within 10 m/s"
+    assert parts["margin"].tolerance_text == "within 3 m/s"
     assert parts["payload_mass"].tolerance_text == "within 1 %"
     assert parts["n_stages"].tolerance_text == "exactly"
 

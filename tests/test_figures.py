@@ -14,12 +14,35 @@ from matplotlib._pylab_helpers import Gcf
 from matplotlib.figure import Figure
 from matplotlib.text import Text
 
-from rocketlib import G0, examples, figures, optimal_staging, simulate_gravity_turn
+from rocketlib import (
+    G0,
+    Stage,
+    examples,
+    figures,
+    optimal_staging,
+    simulate_ascent,
+    simulate_gravity_turn,
+)
 
 # Example 13.3's vehicle without its thrust, which the figures take as a thrust-to-weight ratio
 VEHICLE = {k: v for k, v in examples.EXAMPLE_13_3.vehicle_inputs().items() if k != "thrust"}
 M0 = VEHICLE["m0"]
 PLOT_INPUTS = {**examples.EXAMPLE_13_3.figure_inputs(), "thrust_to_weight": 1.4}
+
+# A two-stage ascent over the turning earth (stage masses of the doctest of simulate_ascent).
+TWO_STAGES = [Stage(propellant_mass=2e5, empty_mass=2e4, isp=300.0, thrust=4.4e6),
+              Stage(propellant_mass=4e4, empty_mass=4e3, isp=350.0, thrust=6e5)]
+
+
+def _ascent():
+    return simulate_ascent(TWO_STAGES, payload_mass=5e3, diameter=4.0, launch_latitude_deg=28.5)
+
+
+BUDGETS = [
+    ("assumed", {"speed in orbit": 7726.0, "drag + gravity (assumed)": 2000.0}, 409.0),
+    ("flown", {"speed in orbit": 7730.0, "drag loss": 70.0, "gravity loss": 1381.0,
+               "climb on the coast": 175.0, "left over": 0.3}, 422.0),
+]
 
 # Each figure, and the unit that every axis label naming a quantity must carry. A label
 # must name one of its figure's quantities; None marks a dimensionless one (no unit).
@@ -43,6 +66,9 @@ FIGURES = {
     "lagrange_figure": (figures.lagrange_figure, {"$x$": None, "$y$": None, "$z": None}),
     "staging_comparison_figure": (figures.staging_comparison_figure, {
         "burnout speed": "[km/s]", "liftoff mass": "[t]"}),
+    "ascent_figure": (lambda: figures.ascent_figure(_ascent(), orbit_altitude=300e3), {
+        "downrange": "[km]", "altitude": "[km]", "time": "[s]", "speed": "[km/s]",
+        "flight-path angle": "[deg]"}),
 }
 
 
@@ -412,3 +438,33 @@ def test_thrust_derivation_diagram_draws_both_states_and_the_pressures():
                    r"(p_e - p_a)"]:
         assert symbol in drawn, symbol
     assert fig._repr_png_().startswith(b"\x89PNG")
+
+
+# --- The page "To orbit" ---------------------------------------------------------------------
+
+
+def test_ascent_figure_draws_the_speed_in_space_beside_the_speed_over_the_ground():
+    r = _ascent()
+    fig = figures.ascent_figure(r, orbit_altitude=300e3)
+    speed_axes = next(ax for ax in fig.axes if ax.get_ylabel().startswith("speed"))
+    lines = {line.get_label(): line for line in speed_axes.get_lines()}
+    assert lines["in space"].get_ydata()[-1] == pytest.approx(r.burnout_inertial_speed / 1e3)
+    assert lines["over the ground"].get_ydata()[-1] == pytest.approx(r.burnout_speed / 1e3)
+    # v_c at 300 km in the field g0 R_E^2
+    circular = lines["circular at 300 km"].get_ydata()[0]
+    assert circular == pytest.approx(math.sqrt(G0 * 6378e3**2 / 6678e3) / 1e3)
+    angle_axes = next(ax for ax in fig.axes if ax.get_ylabel().startswith("flight-path"))
+    assert angle_axes.get_lines()[0].get_ydata()[-1] == pytest.approx(
+        r.burnout_inertial_gamma_deg)
+
+
+def test_budget_figure_names_each_part_once_and_ticks_the_ideal_gain():
+    fig = figures.delta_v_budget_figure(BUDGETS)
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "speed budget Δv [km/s]"  # the bars' names are their labels
+    names = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert names == ["speed in orbit", "drag + gravity (assumed)", "drag loss", "gravity loss",
+                     "climb on the coast", "left over", "earth's rotation"]
+    ticks = [line.get_xdata()[0] for line in ax.get_lines()]
+    for (_, parts, gain), tick in zip(BUDGETS, ticks, strict=True):
+        assert tick == pytest.approx((sum(parts.values()) - gain) / 1e3)

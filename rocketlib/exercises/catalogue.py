@@ -7,11 +7,12 @@ The chapter's own problems come first in their section; the chapter's data
 come from :mod:`rocketlib.examples`.
 """
 
+import dataclasses
 import math
 
 from scipy.optimize import brentq
 
-from rocketlib.ascent import pitchover_angle_for_ascent, simulate_ascent
+from rocketlib.ascent import fly_to_orbit
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
     EXAMPLE_13_3,
@@ -559,58 +560,142 @@ def _e13_6_3():
 # weight it ignites with, and one diameter for the whole vehicle.
 CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
 CAPSTONE_DIAMETER = 3.0  # m
+# The same kind of choice for Problem 13.2's own two stages (exercise EO.1): the thrusts at
+# its printed payload, kept for every payload, and its diameter.
+P13_2_THRUST_TO_WEIGHT = (1.4, 1.2)
+P13_2_DIAMETER = 8.0  # m
+KOUROU_LATITUDE_DEG = 5.2  # as in E13.4.5
+
+
+def _capstone_sizing(**change):
+    """The page's sizing (Example 13.7's stages for Problem 13.2's orbit) with ``change``."""
+    e, p = EXAMPLE_13_7, PROBLEM_13_2
+    inputs = dict(structural_ratio=e.structural_ratio, payload_mass=e.payload_mass,
+                  thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT, diameter=CAPSTONE_DIAMETER,
+                  orbit_altitude=p.orbit_altitude, assumed_losses=p.losses,
+                  launch_latitude_deg=p.latitude_deg, tolerance=1.0)
+    inputs.update(change)
+    sizing = size_for_orbit(e.isp, **inputs)
+    if not sizing.converged:  # pragma: no cover - each exercise below converges
+        raise RuntimeError("the sizing did not converge")
+    return sizing.final
+
+
+_THE_PAGES_SIZING = (
+    "Example 13.7's stage technology (Isp 400, 350 and 300 s; structural ratios 0.10, 0.15 "
+    "and 0.20; 5000 kg payload), stage thrusts of 1.4, 1.0 and 0.8 times the weight each "
+    "lights with, 3 m across, C_D = 0.5 and the pitchover at 130 m. It is sized first by "
+    "Problem 13.2's budget for its orbit and launch site, then by its own flights into the "
+    "orbit (engines cut when the apogee reaches the orbit, the pitchover aimed for a level "
+    "cutoff, a coast up and a burn at apogee, all in the field mu = g0 R_E^2) until 0 to "
+    "1 m/s is left over"
+)
+
+
+def _p13_2_vehicle():
+    """Problem 13.2's stages with the thrusts of EO.1, set at its printed payload."""
+    p = PROBLEM_13_2
+    payload = p.printed["payload mass [kg]"].value
+    above = [payload + math.fsum(s.loaded_mass for s in p.stages[i:])
+             for i in range(len(p.stages))]
+    return [dataclasses.replace(s, thrust=tw * m * G0)
+            for s, tw, m in zip(p.stages, P13_2_THRUST_TO_WEIGHT, above, strict=True)]
+
+
+def _p13_2_flight(payload_mass):
+    p = PROBLEM_13_2
+    return fly_to_orbit(_p13_2_vehicle(), payload_mass=payload_mass,
+                        orbit_altitude=p.orbit_altitude, diameter=P13_2_DIAMETER,
+                        launch_latitude_deg=p.latitude_deg)
 
 
 @exercise(
     "EO.1",
     section="orbit",
-    title="What the first sizing of the three-stage launcher really costs",
+    title="Problem 13.2's own vehicle, flown to its 300 km orbit",
     question=(
-        "Size the stages of Example 13.7 (Isp 400, 350 and 300 s; structural ratios 0.10, "
-        "0.15 and 0.20; 5000 kg payload) for the budget of Problem 13.2: circular speed at "
-        "300 km, less the ground's eastward speed at 28.5 deg, plus 2 km/s of losses. Give "
-        "each stage a thrust of 1.4, 1.0 and 0.8 times the weight it ignites with, make "
-        "the whole vehicle 3 m across, launch it due east from 28.5 deg with the pitchover "
-        "of Example 13.3 at 130 m, and aim the pitchover angle so that the last burnout "
-        "is horizontal. What drag plus gravity loss does the flight pay, and by how much "
-        "does its inertial burnout speed beat (or miss) the circular speed there?"
+        "Take Problem 13.2's two stages (two 525,000 kg boosters holding 450,000 kg of "
+        "propellant each, Isp 290 s; then 600,000 kg of propellant and 30,000 kg dry at "
+        "Isp 450 s) with its printed payload of 114,000 kg. Give stage 1 a thrust of 1.4 "
+        "times that vehicle's liftoff weight and stage 2 a thrust of 1.2 times the weight it "
+        "lights with, and keep these engines whatever the payload. The vehicle is 8 m across "
+        "with C_D = 0.5 and pitches over at 130 m. Launch it due east from 28.5 deg into a "
+        "circular 300 km orbit as this page does: engines cut when the apogee reaches 300 km, "
+        "the pitchover aimed so that the cutoff is level, a coast up to the apogee and a burn "
+        "there with what is left, in the field mu = g0 R_E^2. How much Delta-v does the "
+        "printed payload leave over in the orbit (negative if it falls short), and what is "
+        "the largest payload these stages put into it?"
     ),
     parts=(
-        Part("losses", "drag plus gravity loss", "m/s", rel_tol=0.02),
-        Part("speed_margin", "inertial burnout speed minus circular speed", "m/s",
-             rel_tol=0.0, abs_tol=10.0),
+        Part("margin", "Delta-v left over with 114,000 kg (negative: lacking)", "m/s",
+             rel_tol=0.0, abs_tol=3.0),
+        Part("payload", "largest payload into the 300 km orbit", "kg", rel_tol=0.003),
     ),
 )
 def _eo_1():
-    e, p = EXAMPLE_13_7, PROBLEM_13_2
-    first = size_for_orbit(e.isp, structural_ratio=e.structural_ratio,
-                           payload_mass=e.payload_mass,
-                           thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT,
-                           diameter=CAPSTONE_DIAMETER, orbit_altitude=p.orbit_altitude,
-                           assumed_losses=p.losses, launch_latitude_deg=p.latitude_deg,
-                           max_iterations=1).final.ascent
-    return {"losses": first.drag_loss + first.gravity_loss,
-            "speed_margin": first.orbit_speed_margin}
+    printed = PROBLEM_13_2.printed["payload mass [kg]"].value
+    largest = brentq(lambda m: _p13_2_flight(m).margin, 0.8 * printed, 1.2 * printed,
+                     xtol=1.0)
+    return {"margin": _p13_2_flight(printed).margin, "payload": largest}
 
 
 @exercise(
     "EO.2",
     section="orbit",
-    title="Example 13.3's rocket aimed at the horizon",
+    title="Thrust against losses: a harder push off the pad",
     question=(
-        "Fly the vehicle of Example 13.3 as the text states it (68,000 kg, 933.913 kN, "
-        "Isp 390 s, mass ratio 7, 5 m, C_D 0.5, pitchover at 130 m) over the non-rotating "
-        "earth, with the pitchover angle that makes the burnout horizontal. What is that "
-        "angle, and how far short of the circular speed at the burnout altitude is it?"
+        "Size the vehicle of this page again for a circular 300 km orbit, launched due east "
+        "from 28.5 deg: " + _THE_PAGES_SIZING + ". This time stage 1 lifts off with a thrust "
+        "of 2.0 times its weight instead of 1.4 (stages 2 and 3 keep 1.0 and 0.8). What is "
+        "the liftoff mass of the final vehicle, and how much does drag take from it?"
     ),
     parts=(
-        Part("gamma0", "pitchover angle gamma_0", "deg", rel_tol=0.0, abs_tol=0.001),
-        Part("shortfall", "circular speed minus burnout speed", "m/s", rel_tol=0.01),
+        Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.005),
+        Part("drag_loss", "drag loss", "m/s", rel_tol=0.02),
     ),
 )
 def _eo_2():
-    v = EXAMPLE_13_3
-    stage = v.as_stage()
-    gamma0 = pitchover_angle_for_ascent([stage], payload_mass=0.0, diameter=v.diameter)
-    r = simulate_ascent([stage], payload_mass=0.0, diameter=v.diameter, pitchover_angle_deg=gamma0)
-    return {"gamma0": gamma0, "shortfall": -r.orbit_speed_margin}
+    final = _capstone_sizing(thrust_to_weight=(2.0, *CAPSTONE_THRUST_TO_WEIGHT[1:]))
+    return {"liftoff_mass": final.design.total_mass, "drag_loss": final.ascent.drag_loss}
+
+
+@exercise(
+    "EO.3",
+    section="orbit",
+    title="Move the launch site to Kourou",
+    question=(
+        "Size the vehicle of this page again for a circular 300 km orbit, but launched due "
+        "east from Kourou, at latitude 5.2 deg, instead of 28.5 deg (its orbit is then "
+        "inclined 5.2 deg): " + _THE_PAGES_SIZING + ". What is the liftoff mass of the final "
+        "vehicle, and how much speed does the earth's rotation give its flight to cutoff?"
+    ),
+    parts=(
+        Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.003),
+        Part("rotation_gain", "the earth's help, rotation gain", "m/s", rel_tol=0.01),
+    ),
+)
+def _eo_3():
+    final = _capstone_sizing(launch_latitude_deg=KOUROU_LATITUDE_DEG)
+    return {"liftoff_mass": final.design.total_mass,
+            "rotation_gain": final.ascent.rotation_gain}
+
+
+@exercise(
+    "EO.4",
+    section="orbit",
+    title="The lightest vehicle for a 500 km orbit",
+    question=(
+        "Size the vehicle of this page again, launched due east from 28.5 deg, but for a "
+        "circular orbit at 500 km instead of 300 km: " + _THE_PAGES_SIZING + ". What is the "
+        "liftoff mass of the lightest vehicle that gets there, and how large is its burn at "
+        "apogee?"
+    ),
+    parts=(
+        Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.005),
+        Part("apogee_burn", "Delta-v of the burn at apogee", "m/s", rel_tol=0.02),
+    ),
+)
+def _eo_4():
+    final = _capstone_sizing(orbit_altitude=500e3)
+    return {"liftoff_mass": final.design.total_mass,
+            "apogee_burn": final.insertion.delta_v_needed}

@@ -25,6 +25,7 @@ from rocketlib.figures.style import (
     _GREY,
     _LABEL_SIZE,
     _ORANGE,
+    _PURPLE,
     _RED,
     _SMALL_SIZE,
     COLORS,
@@ -34,6 +35,7 @@ from rocketlib.figures.style import (
     _pin_labels,
     _style,
 )
+from rocketlib.orbits import MU_MODEL, circular_orbit_speed
 from rocketlib.thrust import thrust
 from rocketlib.trajectory import simulate_gravity_turn
 
@@ -443,13 +445,21 @@ def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
 # --------------------------------------------------------------------------------------------
 
 
-def ascent_figure(ascent):
+def ascent_figure(ascent, *, orbit_altitude=None):
     """A staged ascent: its path, speed and flight-path angle, every burnout marked.
+
+    The speed and the flight-path angle are drawn in space (a non-rotating frame), the
+    frame in which the orbit is judged; over a turning earth those relative to the ground
+    are drawn dashed beside them.
 
     Parameters
     ----------
     ascent : rocketlib.AscentResult
-        A flight of :func:`rocketlib.simulate_ascent`.
+        A flight of :func:`rocketlib.simulate_ascent` (or the ``ascent`` of
+        :func:`rocketlib.fly_to_orbit`).
+    orbit_altitude : float, optional
+        A target circular orbit [m]: its circular speed (in the model's field g0 R_E^2) is
+        drawn across panel (b).
 
     Returns
     -------
@@ -462,18 +472,31 @@ def ascent_figure(ascent):
     axes = fig.subplot_mosaic([["h", "h"], ["v", "g"]])
     ax_h, ax_v, ax_g = axes["h"], axes["v"], axes["g"]
     ax_h.plot(ascent.downrange / 1e3, ascent.altitude / 1e3, color=_BLUE)
-    ax_v.plot(ascent.t, ascent.speed / 1e3, color=_BLUE)
-    ax_g.plot(ascent.t, ascent.gamma_deg, color=_BLUE)
+    turning = ascent.launch_latitude_deg is not None
+    ax_v.plot(ascent.t, ascent.inertial_speed / 1e3, color=_BLUE,
+              label="in space" if turning else None)
+    ax_g.plot(ascent.t, ascent.inertial_gamma_deg, color=_BLUE)
+    if turning:
+        ax_v.plot(ascent.t, ascent.speed / 1e3, color=_GREY, ls="--", lw=1.2,
+                  label="over the ground")
+        ax_g.plot(ascent.t, ascent.gamma_deg, color=_GREY, ls="--", lw=1.2)
+    if orbit_altitude is not None:
+        v_c = circular_orbit_speed(orbit_altitude, mu=MU_MODEL) / 1e3
+        ax_v.axhline(v_c, color=_ORANGE, lw=1.2, ls=":",
+                     label=f"circular at {orbit_altitude / 1e3:.0f} km")
     for i, stage in enumerate(ascent.stages, start=1):
         x, h = stage.burnout_downrange / 1e3, stage.burnout_altitude / 1e3
         ax_h.plot(x, h, "o", color=_RED)
         last = i == len(ascent.stages)
+        # the last label above, ending at its dot; the others below theirs
         ax_h.annotate(f"stage {i} out", (x, h), textcoords="offset points",
-                      xytext=(-6, 8) if last else (6, -12), ha="right" if last else "left",
+                      xytext=(0, 9) if last else (0, -15), ha="right" if last else "center",
                       fontsize=_SMALL_SIZE)
         for ax in (ax_v, ax_g):
             ax.axvline(stage.burnout_time, color=_GREY, lw=0.8, ls=":")
     ax_h.margins(x=0.12, y=0.15)
+    if turning or orbit_altitude is not None:
+        ax_v.legend(fontsize=_SMALL_SIZE, frameon=False, loc="lower right")
     for ax, xlabel, ylabel, title in (
         (ax_h, "downrange distance x [km]", "altitude h [km]", "(a) path"),
         (ax_v, "time t [s]", "speed v [km/s]", "(b) speed"),
@@ -484,39 +507,59 @@ def ascent_figure(ascent):
     return fig
 
 
+# The parts of a speed budget that have a colour of their own; any other part takes the next
+# colour of the palette.
+_BUDGET_COLORS = {
+    "speed in orbit": _BLUE,
+    "drag loss": _ORANGE,
+    "gravity loss": _RED,
+    "climb on the coast": _PURPLE,
+    "drag + gravity (assumed)": _GREY,
+    "left over": COLORS[9],
+}
+
+
 def delta_v_budget_figure(budgets):
     """Where the ideal speed gain of a launch goes: bars of Δv, one per flight or estimate.
 
-    Each bar is the speed reached in orbit, then the drag loss, then the gravity
-    loss (Eq. 13.26), less the help of the earth's rotation (hatched, drawn
-    back from the end); a black tick marks where the bar ends, the ideal gain
-    sum c ln n the vehicle needs.
+    Each bar adds up its parts from the left (the speed in orbit, then the losses, and
+    any Δv left over), less the help of the earth's rotation (hatched, drawn back from
+    the end); a black tick marks where the bar ends, the ideal gain sum c ln n the
+    vehicle needs (or has).
 
     Parameters
     ----------
-    budgets : sequence of (str, (float, float, float), float)
-        ``(label, (speed in orbit, drag loss, gravity loss), rotation gain)``, speeds [m/s].
+    budgets : sequence of (str, parts, float)
+        ``(label, parts, rotation gain)``: ``parts`` a mapping (or a sequence of pairs)
+        from a part's name to its Δv, in order; speeds [m/s]. A part named as one of
+        ``"speed in orbit"``, ``"drag loss"``, ``"gravity loss"``, ``"climb on the
+        coast"``, ``"drag + gravity (assumed)"`` and ``"left over"`` keeps its colour in
+        every figure; one name has one colour and one legend entry.
 
     Returns
     -------
     matplotlib.figure.Figure
         Horizontal bars, speed budget Δv [km/s].
     """
-    fig = _figure(2.9)
+    fig = _figure(1.6 + 0.55 * len(budgets))
     ax = fig.add_subplot()
-    names = ("speed in orbit", "drag loss", "gravity loss")
+    colors, spare = dict(_BUDGET_COLORS), iter(COLORS[5:9])
+    legend = {}  # name -> its first bar, in the order the names first appear
     for row, (_, parts, gain) in enumerate(budgets):
         left = 0.0
-        for k, width in enumerate(parts):
-            ax.barh(row, width / 1e3, left=left / 1e3, color=COLORS[k],
-                    label=names[k] if row == 0 else None)
+        for name, width in (parts.items() if hasattr(parts, "items") else parts):
+            if name not in colors:
+                colors[name] = next(spare)
+            bar = ax.barh(row, width / 1e3, left=left / 1e3, color=colors[name])
+            legend.setdefault(name, bar)
             left += width
-        ax.barh(row, -gain / 1e3, left=left / 1e3, color="none", edgecolor="0.3",
-                hatch="///", label="earth's rotation" if row == 0 else None)
+        rotation = ax.barh(row, -gain / 1e3, left=left / 1e3, color="none", edgecolor="0.3",
+                           hatch="///")
         ax.plot([(left - gain) / 1e3] * 2, [row - 0.45, row + 0.45], color="black", lw=2)
+    legend["earth's rotation"] = rotation
     ax.set_yticks(range(len(budgets)), [b[0] for b in budgets], fontsize=_SMALL_SIZE)
     ax.invert_yaxis()
     _style(ax, "speed budget Δv [km/s]", "")
-    ax.legend(loc="lower left", ncols=4, fontsize=_SMALL_SIZE, bbox_to_anchor=(0, 1.02),
-              frameon=False)
+    ax.legend(legend.values(), legend.keys(), loc="lower left", ncols=3,
+              fontsize=_SMALL_SIZE, bbox_to_anchor=(0, 1.02), frameon=False)
     return fig
