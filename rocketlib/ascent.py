@@ -156,12 +156,16 @@ class AscentResult(TrajectoryResult):
     @property
     def inertial_speed(self):
         """Speed in a non-rotating frame at the sample times [m/s] (``speed`` + the ground's)."""
+        if not self._spin:  # no rotation: the relative speed, exactly
+            return np.array(self.speed, dtype=float)
         gamma, r = self.gamma_deg * _DEG, R_EARTH + self.altitude
         return np.hypot(self.speed * np.cos(gamma) + self._spin * r, self.speed * np.sin(gamma))
 
     @property
     def inertial_gamma_deg(self):
         """Flight-path angle in a non-rotating frame at the sample times [deg]."""
+        if not self._spin:  # no rotation: the relative angle, exactly
+            return np.array(self.gamma_deg, dtype=float)
         gamma, r = self.gamma_deg * _DEG, R_EARTH + self.altitude
         return np.arctan2(self.speed * np.sin(gamma),
                           self.speed * np.cos(gamma) + self._spin * r) / _DEG

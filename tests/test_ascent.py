@@ -178,6 +178,9 @@ def test_one_stage_without_rotation_is_simulate_gravity_turn():
     for key in ("t", "speed", "gamma_deg", "downrange", "altitude", "dynamic_pressure"):
         assert getattr(r, key) == pytest.approx(getattr(g, key), rel=1e-9, abs=1e-9), key
     assert r.rotation_gain == 0.0 and r.burnout_inertial_speed == r.burnout_speed
+    # without rotation the state in space is the relative one at every sample, exactly
+    assert np.array_equal(r.inertial_speed, r.speed)
+    assert np.array_equal(r.inertial_gamma_deg, r.gamma_deg)
 
 
 @pytest.mark.parametrize("latitude", [None, PROBLEM_13_2.latitude_deg])
