@@ -20,7 +20,7 @@ NPM_STAMP := $(NPM_CACHE)/.installed-stamp
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live live-runtime test-pages serve-student pdf \
+	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser live-runtime test-pages serve-student pdf \
 	pdf-student test-pdf
 
 # The venv's own pip installs the whole lock (its new pip among it) as it is, --no-deps: the
@@ -33,8 +33,17 @@ $(STAMP): pyproject.toml $(LOCK)
 	$(BIN)/python -m pip check
 	touch $@
 
+# `make book LIVE=0`: the book without its live parts (no live figures, no JupyterLite),
+# built from a copy of _config.yml that sets the Sphinx value live_book to false.
+LIVE ?= 1
 book: $(STAMP)
+ifeq ($(LIVE),0)
+	mkdir -p _build
+	sed 's/^\(    live_book:\) true/\1 false/' _config.yml > _build/config-without-live.yml
+	$(BIN)/jupyter-book build . --config _build/config-without-live.yml --warningiserror --keep-going
+else
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
+endif
 
 # The same book with every solution removed (sphinx-exercise's hide_solutions).
 book-student: $(STAMP)
@@ -169,10 +178,24 @@ else
 		--ignore=tests/browser --ignore=tests/pdf -q
 endif
 
-# Where the cold start and a slider move spend their time under Pyodide (Node, no browser).
+# The live path before issue 16 made it light (benchmarks/live_baseline.py rebuilds it from
+# this commit), measured beside today's in one run by both benchmarks below.
+LIVE_BASELINE ?= 9d2e2a1
+LIVE_BASELINE_DIR := .cache/live/baseline
+
+# Where the cold start and a slider move spend their time under Pyodide (Node, no browser):
+# the old live path and today's, alternating cold starts (BENCH_ROUNDS, 3 each).
+BENCH_ROUNDS ?= 3
 bench-live: $(STAMP)
-	$(BIN)/python book/_ext/live/runtime.py assemble $(LIVE_TEST_RUNTIME)
-	node benchmarks/bench_pyodide.mjs $(LIVE_TEST_RUNTIME) --profile
+	$(BIN)/python book/_ext/live/runtime.py assemble $(LIVE_TEST_RUNTIME) --tests
+	$(BIN)/python benchmarks/live_baseline.py $(LIVE_BASELINE) $(LIVE_BASELINE_DIR)
+	node benchmarks/bench_pyodide.mjs $(LIVE_TEST_RUNTIME) --old $(LIVE_BASELINE_DIR) \
+		--rounds $(BENCH_ROUNDS)
+
+# The same two live paths in headless Chromium, on the built book: click -> live figure cold,
+# reload, next page, second figure; slider -> new image; the bytes a click fetches.
+bench-live-browser: book
+	LIVE_BASELINE=$(LIVE_BASELINE) $(BIN)/python benchmarks/bench_live_browser.py
 
 # The lock tool, uv, pinned by the hashes of its wheels (tools/uv.txt), in its own venv.
 UV := .cache/uv/bin/uv

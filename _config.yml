@@ -46,6 +46,9 @@ sphinx:
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
+    # The live parts (book/_ext/live): Figs 13.3, 13.4 and 13.8 run in the reader's browser,
+    # and each notebook page opens in JupyterLite. `make book LIVE=0` builds without them.
+    live_book: true
     numfig: true
     suppress_warnings: []
     html_static_path: [book/_static, book/_ext/patches/static]

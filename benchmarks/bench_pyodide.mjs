@@ -1,75 +1,163 @@
-// The live figures under Pyodide, without a browser: where the cold start and a slider
-// move spend their time. Uses the same runtime the book ships and the same bridge
-// (book/_ext/live/host.py) as the browser.
-//   node benchmarks/bench_pyodide.mjs RUNTIME_DIR [--profile]
-// RUNTIME_DIR: `python book/_ext/live/runtime.py assemble DIR` (make bench-live does both).
+// The live figures under Pyodide, without a browser: where the cold start and a slider move
+// spend their time, for today's live path and, with --old, the one before it, side by side
+// in one run. Each start runs in a fresh Node process; the rounds alternate old and new.
+//   node benchmarks/bench_pyodide.mjs RUNTIME_DIR [--old OLD_DIR] [--rounds N] [--profile]
+// RUNTIME_DIR: `python book/_ext/live/runtime.py assemble DIR --tests`; OLD_DIR:
+// `python benchmarks/live_baseline.py REV OLD_DIR` (make bench-live does all three). Today's
+// path is what worker.js does (the bytecode, the packages the live figures import, host.py);
+// the old one is what the old worker did (its manifest, wheels and host.py).
+import { execFileSync } from "node:child_process";
 import { createRequire } from "node:module";
 import path from "node:path";
 import fs from "node:fs";
 
 const require = createRequire(import.meta.url);
-const runtime = path.resolve(process.argv[2]);
-const profile = process.argv.includes("--profile");
+const args = process.argv.slice(2);
+const option = (name, fallback) => {
+  const i = args.indexOf(name);
+  return i < 0 ? fallback : args[i + 1];
+};
+const runtime = path.resolve(args[0]);
 const repo = path.resolve(path.dirname(new URL(import.meta.url).pathname), "..");
-const manifest = JSON.parse(fs.readFileSync(path.join(runtime, "manifest.json"), "utf8"));
-const { loadPyodide } = require(path.join(runtime, "pyodide", "pyodide.js"));
-const ms = (t) => `${(performance.now() - t).toFixed(0)} ms`;
+const old = option("--old", null) && path.resolve(option("--old"));
+const child = option("--child", null);
+const profile = args.includes("--profile");
 
-let t = performance.now();
-const pyodide = await loadPyodide({ indexURL: path.join(runtime, "pyodide") + "/" });
-console.log(`runtime (loadPyodide)         ${ms(t)}`);
-t = performance.now();
-await pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
-await pyodide.loadPackage(manifest.wheels.map((w) => path.join(runtime, "wheels", w)),
-  { messageCallback: () => {} });
-console.log(`packages (${manifest.packages.length} + ${manifest.wheels.length} wheels)    ${ms(t)}`);
-pyodide.globals.set("host_source", fs.readFileSync(path.join(repo, "book/_ext/live/host.py"), "utf8"));
-pyodide.globals.set("do_profile", profile);
-if (manifest.fontcache) {  // as worker.js does: Pyodide's matplotlib reads matplotlib/fontlist.json
-  pyodide.globals.set("fontlist", fs.readFileSync(path.join(runtime, manifest.fontcache), "utf8"));
-  pyodide.runPython(`
-import importlib.util, os
-folder = importlib.util.find_spec("matplotlib").submodule_search_locations[0]
-open(os.path.join(folder, "fontlist.json"), "w").write(fontlist)`);
-}
-t = performance.now();
-pyodide.runPython(`
-import os, time
-os.environ["MPLBACKEND"] = "Agg"
-t = time.perf_counter()
-import rocketlib.widgets
-print(f"import rocketlib.widgets       {(time.perf_counter() - t) * 1e3:.0f} ms")
+// --- one cold start, in this process ----------------------------------------------------
+async function measure(which) {
+  const manifest = JSON.parse(fs.readFileSync(path.join(runtime, "manifest.json"), "utf8"));
+  const oldManifest = which === "old" ? JSON.parse(fs.readFileSync(path.join(old, "manifest.json"), "utf8")) : null;
+  const { loadPyodide } = require(path.join(runtime, "pyodide", "pyodide.js"));
+  const times = {};
+  let t = performance.now();
+  const pyodide = await loadPyodide({
+    indexURL: path.join(runtime, "pyodide") + "/",
+    ...(which === "new" && manifest.bytecode ? { stdLibURL: path.join(runtime, manifest.bytecode.stdlib) } : {}),
+  });
+  times.runtime = performance.now() - t;
+  t = performance.now();
+  const packages = which === "old" ? oldManifest.packages : manifest.bytecode
+    ? manifest.bytecode.load.map(({ file }) => path.join(runtime, "pyodide", file)) : manifest.packages;
+  const wheels = which === "new" ? manifest.wheels.map((w) => path.join(runtime, "wheels", w))
+    : oldManifest.wheels.map((w) => path.join(old, "wheels", w));
+  await pyodide.loadPackage(packages, { messageCallback: () => {} });
+  await pyodide.loadPackage(wheels, { messageCallback: () => {} });
+  times.packages = performance.now() - t;
+  pyodide.FS.writeFile("/tmp/fontlist.json", fs.readFileSync(path.join(runtime, manifest.fontcache)));
+  pyodide.runPython(`import importlib.util, os, shutil
+shutil.copy("/tmp/fontlist.json", os.path.join(
+    importlib.util.find_spec("matplotlib").submodule_search_locations[0], "fontlist.json"))`);
+  t = performance.now();
+  if (which === "new" && manifest.bytecode) {
+    pyodide.unpackArchive(new Uint8Array(fs.readFileSync(path.join(runtime, manifest.bytecode.site))),
+      "zip", { extractDir: "/" });
+  }
+  pyodide.runPython('import os; os.environ["MPLBACKEND"] = "Agg"');
+  pyodide.runPython("import rocketlib.widgets");
+  times.imports = performance.now() - t;
+  const source = fs.readFileSync(which === "new" ? path.join(repo, "book/_ext/live/host.py")
+    : path.join(old, "host.py"), "utf8");
+  pyodide.globals.set("host_source", source);
+  pyodide.globals.set("which", which);
+  pyodide.globals.set("do_profile", profile);
+  const result = pyodide.runPython(`
+import cProfile, io, json, pstats, statistics, sys, time
 ns = {}
 exec(host_source, ns)
-Host = ns["Host"]
-`);
-console.log(`imports total                 ${ms(t)}`);
-pyodide.runPython(`
-import json, statistics, cProfile, pstats, io
-MOVES = {
-    "gravity_turn_explorer": ("pitchover_angle_deg", "thrust_to_weight"),
-    "payload_ratio_explorer": ("max_payload_ratio",),
-    "stage_count_explorer": ("payload_fraction", "structural_ratio"),
-}
-for name, params in MOVES.items():
-    host = Host(name)
-    spec = {c["name"]: c for c in json.loads(host.describe())}
-    times = []
-    for p in params:
-        c = spec[p]
-        lo, hi, v0 = c["min"], c["max"], c["value"]
-        for k in range(1, 8):
-            value = v0 + (hi - v0) * k / 20 if k % 2 else v0 - (v0 - lo) * k / 20
-            times.append(host.set(json.dumps({p: value})))
-    print(f"{name:<26} build {host.build_ms:6.0f} ms   move median {statistics.median(times):5.0f} ms"
-          f"   max {max(times):5.0f} ms   ({len(times)} moves)")
-    if do_profile:
-        prof = cProfile.Profile()
-        prof.enable()
-        for k in range(5):
-            host.set(json.dumps({params[0]: spec[params[0]]["value"]}))
-        prof.disable()
+# the figures, and the name of the explorer function the old page asked its host for
+OLD = {"fig-13-3": "gravity_turn_explorer", "fig-13-4": "payload_ratio_explorer",
+       "fig-13-8": "stage_count_explorer"}
+figures, profiles = {}, []
+host = ns["Host"]() if which == "new" else None
+for figure_id, name in OLD.items():
+    t = time.perf_counter()
+    if which == "new":
+        opened = json.loads(host.open(figure_id, figure_id, False))
+        host.frame(figure_id)
+        spec = {c["name"]: dict(c, value=opened["state"]["values"][c["name"]])
+                for c in opened["controls"]}
+        def move(values):
+            host.set(figure_id, json.dumps(values))
+            host.frame(figure_id)
+    else:
+        old = ns["Host"](name)
+        spec = {c["name"]: c for c in json.loads(old.describe())}
+        old.image()
+        def move(values, old=old):
+            old.set(json.dumps(values))
+            old.image()
+    build = (time.perf_counter() - t) * 1e3
+    moves = []
+    prof = cProfile.Profile() if do_profile else None
+    for c in spec.values():
+        if c["kind"] not in ("slider", "range"):  # the linear sliders, the same in both
+            continue
+        for k in (1, 2, 3, -3, -2, -1):  # arrow keys, a step from the value before each
+            value = c["value"] + k * c["step"]
+            if not c["min"] <= value <= c["max"]:
+                continue
+            if prof: prof.enable()
+            t = time.perf_counter()
+            move({c["name"]: value})
+            moves.append((time.perf_counter() - t) * 1e3)
+            if prof: prof.disable()
+    if prof:
         out = io.StringIO()
-        pstats.Stats(prof, stream=out).sort_stats("cumulative").print_stats(14)
-        print(out.getvalue())
+        pstats.Stats(prof, stream=out).sort_stats("cumulative").print_stats(12)
+        profiles.append(f"{which} {figure_id}\\n{out.getvalue()}")
+    figures[figure_id] = {"build": build, "move": statistics.median(moves)}
+loaded = sorted({m.split(".")[0] for m in sys.modules} & {"scipy", "IPython", "ipywidgets",
+                                                          "traitlets", "ambiance"})
+json.dumps({"figures": figures, "loaded": loaded,
+            "pyplot": "matplotlib.pyplot" in sys.modules, "profiles": profiles})
 `);
+  return { ...times, ...JSON.parse(result) };
+}
+
+if (child) {
+  console.log(JSON.stringify(await measure(child)));
+  process.exit(0);
+}
+
+// --- the rounds, and the table ------------------------------------------------------------
+const rounds = Number(option("--rounds", old ? 3 : 1));
+const paths = old ? ["old", "new"] : ["new"];
+const runs = Object.fromEntries(paths.map((p) => [p, []]));
+const self = new URL(import.meta.url).pathname;
+for (let round = 0; round < rounds; round++) {
+  for (const which of paths) {
+    const out = execFileSync(process.execPath, [self, runtime, "--child", which,
+      ...(old ? ["--old", old] : []), ...(profile ? ["--profile"] : [])],
+    { encoding: "utf8", maxBuffer: 1 << 26 });
+    runs[which].push(JSON.parse(out.trim().split("\n").pop()));
+    process.stderr.write(`round ${round + 1}/${rounds}: ${which} done\n`);
+  }
+}
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
+const cell = (which, get) => `${median(runs[which].map(get)).toFixed(0).padStart(8)}`;
+const rows = [
+  ["runtime (loadPyodide)", (r) => r.runtime],
+  ["packages", (r) => r.packages],
+  ["imports (rocketlib.widgets)", (r) => r.imports],
+  ["start to first figure", (r) => r.runtime + r.packages + r.imports + r.figures["fig-13-3"].build],
+  ...Object.keys(runs[paths[0]][0].figures).flatMap((id) => [
+    [`${id}: build and first frame`, (r) => r.figures[id].build],
+    [`${id}: slider move, median`, (r) => r.figures[id].move],
+  ]),
+];
+console.log(`Pyodide in Node, ${rounds} cold start(s) each, medians [ms]`);
+console.log(`${"".padEnd(34)}${paths.map((p) => p.padStart(8)).join("")}${old ? "   new/old" : ""}`);
+for (const [label, get] of rows) {
+  const ratio = old ? `${(100 * median(runs.new.map(get)) / median(runs.old.map(get))).toFixed(0).padStart(9)} %` : "";
+  console.log(`${label.padEnd(34)}${paths.map((p) => cell(p, get)).join("")}${ratio}`);
+}
+for (const which of paths) {
+  const r = runs[which][0];
+  console.log(`${which}: loads ${r.loaded.join(", ") || "none of scipy, IPython, ipywidgets, traitlets, ambiance"}` +
+    `${r.pyplot ? ", matplotlib.pyplot" : ", no pyplot"}`);
+  if (profile) r.profiles.forEach((p) => console.log(p));
+}

@@ -31,7 +31,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from rocketlib import _flight
 from rocketlib._validation import (
@@ -41,6 +40,7 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.constants import G0, R_EARTH
+from rocketlib.integrators import bracketed_root
 from rocketlib.orbits import (
     MIN_PERIGEE_ALTITUDE,
     MU_MODEL,
@@ -505,7 +505,7 @@ def _aim(angle, target, where):
                     f"every pitchover angle below {high:.9f} deg falls back before it, and "
                     f"that one gives {miss_high + target:.4f} deg"
                 )
-    return brentq(miss, low, high, xtol=1e-12, rtol=1e-12)
+    return bracketed_root(miss, low, high, xtol=1e-12, rtol=1e-12)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -710,7 +710,8 @@ launch_latitude_deg
         for i, k in enumerate(plan.burn_phase):
             t0, t1 = plan.phases[k].t_start, flight.phase_ends[k][0]
             if above(t1) >= 0:
-                t_cut = t0 if above(t0) >= 0 else brentq(above, t0, t1, xtol=1e-9, rtol=1e-14)
+                t_cut = t0 if above(t0) >= 0 else bracketed_root(
+                    above, t0, t1, xtol=1e-9, rtol=1e-14)
                 return i, t_cut, state(t_cut)
         return None, flight.phase_ends[-1][0], flight.phase_ends[-1][1]
 

@@ -14,7 +14,9 @@ including two habits of it:
 
 :func:`dop853` is the converged integrator of :func:`rocketlib.simulate_gravity_turn`
 (its default ``integrator="adaptive"``) and :func:`rocketlib.simulate_ascent`: Dormand
-and Prince's eighth-order method with its dense output and terminal events.
+and Prince's eighth-order method with its dense output and terminal events, located by
+:func:`bracketed_root`. Neither needs scipy (the coefficients are in
+:mod:`rocketlib._dop853`), so the gravity turn runs in the live book without it.
 """
 
 from __future__ import annotations
@@ -22,9 +24,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.integrate import DOP853 as _SCIPY_DOP853
-from scipy.optimize import brentq as _brentq
 
+from rocketlib import _dop853
 from rocketlib._validation import require_positive, require_real
 
 _A = np.array([0.0, 1 / 4, 3 / 8, 12 / 13, 1.0, 1 / 2])
@@ -126,25 +127,100 @@ def rkf45(rates, t_span, y0, tol=RKF45_TOLERANCE, stop=None):
 # Dormand and Prince's explicit Runge-Kutta method of order 8 with error estimators of
 # orders 5 and 3 and a dense output of order 7 (E. Hairer, S. P. Norsett, G. Wanner,
 # *Solving Ordinary Differential Equations I*, 2nd ed., Sec. II.10): the method of scipy's
-# ``solve_ivp(method="DOP853")``, whose coefficient tables (attributes of the public class
-# ``scipy.integrate.DOP853``) we use, with the same step-size control. It is written out
+# ``solve_ivp(method="DOP853")``, with the same coefficients (rocketlib._dop853) and the
+# same step-size control. It is written out
 # here, lean, because the live book runs the gravity turn in the reader's browser, where
 # every Python-level call is expensive: the right-hand side is called with a plain list and
 # may return any sequence, no wrapper sits between the stages, and the three extra stages of
 # the dense output are only computed for the steps that are sampled.
 
-_N_STAGES = _SCIPY_DOP853.n_stages  # 12
-_DOP_A = _SCIPY_DOP853.A
-_DOP_C = _SCIPY_DOP853.C.tolist()
-_DOP_E3 = _SCIPY_DOP853.E3
-_DOP_E5 = _SCIPY_DOP853.E5
-_DOP_D = _SCIPY_DOP853.D
-_DOP_A_EXTRA = _SCIPY_DOP853.A_EXTRA
-_DOP_C_EXTRA = _SCIPY_DOP853.C_EXTRA.tolist()
+_N_STAGES = _dop853.N_STAGES  # 12
+_DOP_A = _dop853.A
+_DOP_C = _dop853.C.tolist()
+_DOP_E3 = _dop853.E3
+_DOP_E5 = _dop853.E5
+_DOP_D = _dop853.D
+_DOP_A_EXTRA = _dop853.A_EXTRA
+_DOP_C_EXTRA = _dop853.C_EXTRA.tolist()
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
 # (stage, c_s, row s of A up to the diagonal) for the stages after the first
 _DOP_STAGES = tuple((s, _DOP_C[s], _DOP_A[s, :s].copy()) for s in range(1, _N_STAGES))
-_DOP_B12 = _SCIPY_DOP853.B[:_N_STAGES].copy()
+_DOP_B12 = _dop853.B.copy()
+
+
+def bracketed_root(f, a, b, *, xtol, rtol):
+    """A zero of ``f`` between ``a`` and ``b``, where ``f`` changes sign: Brent's method.
+
+    Inverse quadratic interpolation or secant steps where they make progress, bisection
+    where they do not (R. P. Brent, *Algorithms for Minimization without Derivatives*,
+    1973, ch. 4), so the bracket always shrinks and the search always ends. The same
+    method as scipy's ``brentq``: every root of rocketlib is found with it, so that the
+    physics needs no scipy (the live book runs it in the reader's browser).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x) -> float``, continuous on [a, b].
+    a, b : float
+        The ends of the bracket; ``f(a)`` and ``f(b)`` must not have the same sign.
+    xtol, rtol : float
+        The zero is found to within ``xtol + rtol * |x|``.
+
+    Returns
+    -------
+    float
+        A point within that tolerance of a zero of ``f``.
+
+    Raises
+    ------
+    ValueError
+        Where ``f(a)`` and ``f(b)`` have the same sign.
+
+    Examples
+    --------
+    >>> round(bracketed_root(lambda x: x * x - 2.0, 0.0, 2.0, xtol=1e-12, rtol=1e-15), 12)
+    1.414213562373
+    """
+    fa, fb = f(a), f(b)
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    if (fa > 0) == (fb > 0):
+        raise ValueError(f"f({a}) and f({b}) have the same sign: no bracketed zero")
+    c, fc = a, fa  # b is the best point so far, c the other end of the bracket, a the last b
+    step = previous = b - a
+    while True:
+        if (fb > 0) == (fc > 0):  # the zero lies between a and b: c takes a's place
+            c, fc = a, fa
+            step = previous = b - a
+        if abs(fc) < abs(fb):
+            a, b, c = b, c, b
+            fa, fb, fc = fb, fc, fb
+        tol = 0.5 * (xtol + rtol * abs(b))
+        half = 0.5 * (c - b)
+        if abs(half) <= tol or fb == 0:
+            return b
+        if abs(previous) >= tol and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:  # secant
+                p, q = 2 * half * s, 1 - s
+            else:  # inverse quadratic through a, b and c
+                q, r = fa / fc, fb / fc
+                p = s * (2 * half * q * (q - r) - (b - a) * (r - 1))
+                q = (q - 1) * (r - 1) * (s - 1)
+            if p > 0:
+                q = -q
+            p = abs(p)
+            if 2 * p < min(3 * half * q - abs(tol * q), abs(previous * q)):
+                previous, step = step, p / q
+            else:
+                step = previous = half
+        else:
+            step = previous = half
+        a, fa = b, fb
+        b += step if abs(step) > tol else math.copysign(tol, half)
+        fb = f(b)
 
 
 class DenseSolution:
@@ -343,7 +419,7 @@ def dop853(rates, t_span, y0, *, rtol, atol, first_step=None, events=()):
                     def along(s, g=g):
                         return g(s, sol(s).tolist())
 
-                    hits.append((_brentq(along, t_old, t, xtol=4 * _EPS, rtol=4 * _EPS), i))
+                    hits.append((bracketed_root(along, t_old, t, xtol=4 * _EPS, rtol=4 * _EPS), i))
                 t_event, i_event = min(hits)
                 y_event = sol(t_event)
                 sol.t_end, sol.y_end, sol.event = t_event, y_event, i_event

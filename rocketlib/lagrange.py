@@ -20,7 +20,6 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from rocketlib._validation import require_int_at_least, require_positive, require_real
 
@@ -110,6 +109,10 @@ def extrema_on_circle(function, *, center=(0.0, 0.0), radius=1.0, samples=3600):
     r = require_positive("radius", radius)
     n = require_int_at_least("samples", samples, 8)
 
+    # scipy only here, on first use: the rest of rocketlib, the live book's path among it,
+    # runs without it
+    from scipy import optimize
+
     t = 2 * math.pi * np.arange(n) / n
     f = _evaluate(function, a + r * np.cos(t), b + r * np.sin(t))
     scale = max(1.0, float(np.max(np.abs(f))))
@@ -128,7 +131,7 @@ def extrema_on_circle(function, *, center=(0.0, 0.0), radius=1.0, samples=3600):
     ):
         for i in np.flatnonzero(where):
             step = 2 * math.pi / n
-            best = minimize_scalar(
+            best = optimize.minimize_scalar(
                 lambda s, sign=sign: sign * float(along(s)[0]),
                 bounds=(t[i] - step, t[i] + step),
                 method="bounded",

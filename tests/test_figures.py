@@ -280,8 +280,8 @@ def test_gravity_turn_redraws_in_place():
     # below the 337.6 km it would reach without drag (Example 13.2) ...
     top = plot.path_line.get_ydata().max()
     assert 110.3 < top < 337.6
-    # ... and the axes follow the new ascent.
-    assert top < plot.ax_path.get_ylim()[1] < 1.1 * top
+    # ... and the axes follow the new ascent, to a round limit at most a third above it.
+    assert 1.05 * top <= plot.ax_path.get_ylim()[1] < 1.4 * top
     # gamma_0 = 90 deg flies straight up: no downrange distance (cos 90 deg is 6e-17).
     assert np.abs(plot.path_line.get_xdata()).max() < 1e-9
 

@@ -21,8 +21,8 @@ LAYERS = {
     "format": ("tables",),
     # the chapter's physics, from its constants and input checks up to sizing for orbit
     "physics": ("constants", "_validation", "atmosphere", "thrust", "orbits", "lagrange",
-                "integrators", "staging", "performance", "_flight", "trajectory", "ascent",
-                "sizing"),
+                "_dop853", "integrators", "staging", "performance", "_flight", "trajectory",
+                "ascent", "sizing"),
     # the chapter's vehicles and data sets
     "data": ("examples",),
     # what the reader sees: figures, explorers, exercises, the book's helpers
@@ -177,3 +177,21 @@ def test_three_or_more_inputs_are_keyword_only_after_the_first():
         if len(params) >= 3:
             assert all(p.kind is p.KEYWORD_ONLY for p in params[1:]), (
                 f"{name}{inspect.signature(obj)}")
+
+
+def test_scipy_is_imported_only_where_it_is_used():
+    # The physics runs without scipy (the live book's figures load none), its roots found by
+    # rocketlib.integrators.bracketed_root; rocketlib.lagrange's minimiser imports it on use,
+    # and the exercises' catalogue (loaded on first use of rocketlib.exercises) at its top.
+    top_level = {}
+    for name, path in MODULES.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in tree.body:
+            if isinstance(node, ast.Import | ast.ImportFrom):
+                module = node.module if isinstance(node, ast.ImportFrom) else node.names[0].name
+                if (module or "").split(".")[0] == "scipy":
+                    top_level.setdefault(name, []).append(module)
+    assert set(top_level) <= {"exercises.catalogue"}, top_level
+    inside = {name for name, path in MODULES.items()
+              if any(m.split(".")[0] == "scipy" for m in imports(path))}
+    assert inside - {"exercises.catalogue"} == {"lagrange"}

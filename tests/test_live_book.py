@@ -155,28 +155,70 @@ def test_the_version_of_a_notebook_follows_its_cells_only():
     assert re.fullmatch(r"[0-9a-f]{16}", lite.version(nb))
 
 
-def _app(live_ok_fetch):
+def _app(live_ok_fetch, live_book=True):
     def fetch():
         if not live_ok_fetch:
             raise ConnectionError("registry unreachable")
 
-    return SimpleNamespace(builder=SimpleNamespace(name="html", format="html"), fetch=fetch)
+    return SimpleNamespace(builder=SimpleNamespace(name="html", format="html"), fetch=fetch,
+                           config=SimpleNamespace(live_book=live_book))
 
 
-def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):
+def _figure_doctree(figure_id):
     from docutils import nodes
     from docutils.frontend import get_default_settings
     from docutils.parsers.rst import Parser
     from docutils.utils import new_document
 
+    doc = new_document("x", get_default_settings(Parser))
+    doc += nodes.figure("", ids=[figure_id])
+    return doc
+
+
+def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):
+    from docutils import nodes
+
     app = _app(live_ok_fetch=False)
     monkeypatch.setattr(runtime, "fetch", app.fetch)
     live._init(app)
     assert app.live_ok is False
-    doc = new_document("x", get_default_settings(Parser))
-    doc += nodes.figure("", ids=["fig-13-3"])
+    doc = _figure_doctree("fig-13-3")
     live._insert(app, doc, "book/x")
     assert not list(doc.findall(nodes.raw)) and not app.live_pages
+
+
+def test_live_book_false_leaves_the_live_parts_out_without_fetching(monkeypatch):
+    from docutils import nodes
+
+    def fetch():
+        raise AssertionError("the runtime was fetched")
+
+    monkeypatch.setattr(runtime, "fetch", fetch)
+    app = _app(live_ok_fetch=True, live_book=False)
+    live._init(app)
+    doc = _figure_doctree("fig-13-4")
+    live._insert(app, doc, "book/x")
+    assert app.live_ok is False and not list(doc.findall(nodes.raw))
+
+
+def test_a_button_goes_beside_each_figure_of_the_registry(monkeypatch):
+    from docutils import nodes
+
+    from rocketlib.widgets import EXPLORERS
+
+    monkeypatch.setattr(runtime, "fetch", lambda: None)
+    app = _app(live_ok_fetch=True)
+    live._init(app)
+    app.lite_ok = False  # figures only: no notebook launcher (it needs the build's env)
+    for figure_id, entry in EXPLORERS.items():
+        doc = _figure_doctree(figure_id)
+        live._insert(app, doc, "book/x")
+        (raw,) = doc.findall(nodes.raw)
+        assert f'data-live-figure="{entry.number}"' in raw.astext()
+        assert f'data-figure-id="{figure_id}"' in raw.astext()
+    doc = _figure_doctree("fig-13-5")  # not an explorer's figure
+    live._insert(app, doc, "book/x")
+    assert not list(doc.findall(nodes.raw))
 
 
 def test_a_hash_mismatch_stops_the_build(monkeypatch):

@@ -6,6 +6,7 @@ Part of :mod:`rocketlib.figures`, which re-exports every public name.
 
 from __future__ import annotations
 
+import math
 import textwrap
 
 import numpy as np
@@ -29,6 +30,7 @@ from rocketlib.figures.style import (
     _RED,
     _SMALL_SIZE,
     COLORS,
+    NARROW_WIDTH,
     _figure,
     _message,
     _panel_title,
@@ -36,6 +38,7 @@ from rocketlib.figures.style import (
     _style,
 )
 from rocketlib.orbits import MU_MODEL, circular_orbit_speed
+from rocketlib.tables import fixed
 from rocketlib.thrust import thrust
 from rocketlib.trajectory import simulate_gravity_turn
 
@@ -119,14 +122,24 @@ def thrust_altitude_figure(mdot=EXAMPLE_13_2.printed["mass flow rate [kg/s]"].va
 # Fig. 13.3: the gravity turn (interactive)
 # --------------------------------------------------------------------------------------------
 
-def _upper_limit(values):
-    """An axis limit a little above the largest of ``values`` (>= 0).
+_ROUND_LIMITS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
 
+
+def _upper_limit(values):
+    """A round axis limit at least 5 % above the largest of ``values`` (>= 0).
+
+    The limit is one of 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten, so
+    that it stays put while the curve changes a little: a live figure then redraws its
+    curves over axes it has drawn before (rocketlib.widgets), in a fraction of the time.
     Values all below 1e-6 (a millimetre in km, rounding such as cos 90 deg) get the
     limit 1, so that a vertical ascent is not drawn on a 1e-17 km scale.
     """
     top = float(np.max(values))
-    return 1.05 * top if top > 1e-6 else 1.0
+    if top <= 1e-6:
+        return 1.0
+    target = 1.05 * top
+    power = 10.0 ** math.floor(math.log10(target))
+    return next(m * power for m in _ROUND_LIMITS if m * power >= target)
 
 
 class GravityTurnPlot:
@@ -134,6 +147,12 @@ class GravityTurnPlot:
 
     Both panels share the altitude axis, so the maximum-q point sits at the same
     height in both. Built once; :meth:`update` re-simulates and moves the artists.
+
+    Parameters
+    ----------
+    narrow : bool, optional
+        Lay the figure out in one column, 3.5 in wide, panel (b) under panel (a), for a
+        phone's screen (the book's figure is 7 in wide, the panels side by side).
 
     Attributes
     ----------
@@ -143,13 +162,26 @@ class GravityTurnPlot:
         The ascent last drawn; None when the last setting had no ascent.
     message : matplotlib.text.Text
         The message shown in the figure; its text is empty when there is none.
+    dynamic : list of matplotlib.artist.Artist
+        The artists :meth:`update` changes while the axes keep their limits (see
+        :meth:`background`): a live view redraws only these over the rest.
     """
 
-    def __init__(self):
-        self.figure = _figure(4.0, margins=(0.62, 0.12, 0.52, 0.78, 0.14))
-        self.ax_path, self.ax_q = self.figure.subplots(1, 2, sharey=True)
+    def __init__(self, *, narrow=False):
+        if narrow:  # (b) under (a), the key in two rows above them
+            height = 6.8
+            self.figure = _figure(height, width=NARROW_WIDTH,
+                                  margins=(0.62, 0.15, 0.52, 1.45, 0.42))
+            self.ax_path, self.ax_q = self.figure.subplots(2, 1, sharey=True)
+            keys = ((0.09, 1 - 0.3 / height), (0.09, 1 - 0.86 / height))
+            _style(self.ax_q, "dynamic pressure $q$ [kPa]", "altitude $h$ [km]")
+        else:
+            self.figure = _figure(4.0, margins=(0.62, 0.12, 0.52, 0.78, 0.14))
+            self.ax_path, self.ax_q = self.figure.subplots(1, 2, sharey=True)
+            keys = ((0.17, 0.925), (0.57, 0.925))
+            _style(self.ax_q, "dynamic pressure $q$ [kPa]", "")
+        self._labelled_left = (self.ax_path, self.ax_q) if narrow else (self.ax_path,)
         _style(self.ax_path, "downrange distance $x$ [km]", "altitude $h$ [km]")
-        _style(self.ax_q, "dynamic pressure $q$ [kPa]", "")
         for ax, title in ((self.ax_path, "(a) trajectory"), (self.ax_q, "(b) dynamic pressure")):
             _pin_labels(ax)
             _panel_title(ax, title)
@@ -169,17 +201,28 @@ class GravityTurnPlot:
         # the time a legend takes.
         key = {"transform": self.figure.transFigure, "ls": "none", "ms": 8,
                "markeredgecolor": "white"}
-        self.end_key = self.figure.add_artist(Line2D([0.17], [0.925], marker="o", color=_RED,
+        (end_x, end_y), (q_x, q_y) = keys
+        self.end_key = self.figure.add_artist(Line2D([end_x], [end_y], marker="o", color=_RED,
                                                      **{**key, "ms": 11, "markeredgewidth": 2.0,
                                                         "markerfacecolor": "none",
                                                         "markeredgecolor": _RED}))
-        self.max_q_key = self.figure.add_artist(Line2D([0.57], [0.925], marker="D",
+        self.max_q_key = self.figure.add_artist(Line2D([q_x], [q_y], marker="D",
                                                        color=_ORANGE, **key))
         note = {"fontsize": _SMALL_SIZE, "ha": "left", "va": "center"}
-        self.end_note = self.figure.text(0.19, 0.925, "", **note)
-        self.max_q_note = self.figure.text(0.59, 0.925, "", **note)
+        self.end_note = self.figure.text(end_x + 0.02 * 7.0 / self.figure.get_figwidth(),
+                                         end_y, "", **note)
+        self.max_q_note = self.figure.text(q_x + 0.02 * 7.0 / self.figure.get_figwidth(),
+                                           q_y, "", **note)
         self.message = _message(self.ax_path)
         self.result = None
+        self._ticks_shown = True
+        self.dynamic = [self.path_line, self.q_line, *self.end_marks, *self.max_q_marks,
+                        self.end_key, self.end_note, self.max_q_note, self.message]
+
+    def background(self):
+        """What the figure shows besides :attr:`dynamic`: the panels' limits, the ticks."""
+        return (*self.ax_path.get_xlim(), *self.ax_path.get_ylim(), *self.ax_q.get_xlim(),
+                self._ticks_shown)
 
     def update(self, *, pitchover_altitude, pitchover_angle_deg, thrust_to_weight, isp,
                mass_ratio, diameter, drag_coefficient, m0):
@@ -216,26 +259,28 @@ class GravityTurnPlot:
             mark.set_marker(end_marker)
         if result.impacted:
             self.end_note.set_text(f"impact at t = {result.impact_time:.1f} s,\n"
-                                   f"x = {x[-1]:.1f} km")
+                                   f"x = {fixed(x[-1], 1)} km")
             self.message.set_text(f"Falls back to the ground\nat t = {result.impact_time:.1f} s")
             self.message.set_y(0.2)  # below the arc of the falling vehicle
         else:
             self.end_note.set_text(f"burnout at t = {result.burnout_time:.1f} s:\n"
-                                   f"h = {h[-1]:.1f} km, x = {x[-1]:.1f} km,\n"
+                                   f"h = {fixed(h[-1], 1)} km, x = {fixed(x[-1], 1)} km,\n"
                                    f"v = {result.burnout_speed / 1e3:.3f} km/s, "
-                                   f"γ = {result.burnout_gamma_deg:.2f}°")
+                                   f"γ = {fixed(result.burnout_gamma_deg, 2)}°")
             self.message.set_text("")
         self.max_q_note.set_text(f"max q = {max_q[2]:.1f} kPa at\n"
-                                 f"h = {max_q[1]:.2f} km, t = {result.max_q_time:.1f} s")
+                                 f"h = {fixed(max_q[1], 2)} km, t = {result.max_q_time:.1f} s")
         self.ax_path.set_xlim(0.0, _upper_limit(x))
         self.ax_path.set_ylim(0.0, _upper_limit(h))
         self.ax_q.set_xlim(0.0, _upper_limit(q))
 
     def _show_ticks(self, show):
         """Show or hide the ticks and the key (hidden while there is no ascent)."""
+        self._ticks_shown = show
         for ax in (self.ax_path, self.ax_q):
             ax.tick_params(bottom=show, left=show, labelbottom=show)
-        self.ax_path.tick_params(labelleft=show)  # panel (b) shares these altitudes
+        for ax in self._labelled_left:  # beside each other, panel (b) shares (a)'s labels
+            ax.tick_params(labelleft=show)
         for artist in (self.end_key, self.max_q_key, self.end_note, self.max_q_note):
             artist.set_visible(show)
 
@@ -415,7 +460,7 @@ def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
 
     fig = _figure(4.6)
     axes = fig.subplots(2, len(sweeps), sharex="col", sharey="row", squeeze=False)
-    for column, (name, bounds, xlabel, chapter_value, state_at, fixed) in enumerate(sweeps):
+    for column, (name, bounds, xlabel, chapter_value, state_at, held) in enumerate(sweeps):
         low, high = (float(b) for b in as_float_array(name, bounds, length=2))
         if not low < high:
             raise ValueError(f"{name} must be an increasing (low, high) pair, got {bounds}")
@@ -424,7 +469,7 @@ def pitchover_sensitivity_figure(pitchover_angles_deg=(89.7, 90.0),
         top, bottom = axes[0, column], axes[1, column]
         _style(top, "", r"burnout $\gamma_{bo}$ [deg]" if column == 0 else "")
         _style(bottom, xlabel, r"burnout altitude $h_{bo}$ [km]" if column == 0 else "")
-        top.set_title(fixed, fontsize=_SMALL_SIZE, loc="right")
+        top.set_title(held, fontsize=_SMALL_SIZE, loc="right")
         for ax, data in ((top, gamma), (bottom, altitude)):
             ax.plot(values, data, "o-", color=_BLUE, ms=3, lw=1.4)
             for k, (start, stop) in enumerate(falls):

@@ -25,6 +25,8 @@ from rocketlib.figures.style import (
     _ORANGE,
     _SMALL_SIZE,
     COLORS,
+    NARROW_WIDTH,
+    WIDTH,
     _figure,
     _message,
     _pin_labels,
@@ -37,12 +39,19 @@ from rocketlib.staging import (
     restricted_staging,
 )
 
+_ROUND_TICKS = MaxNLocator(nbins=6, steps=[1, 2, 2.5, 5, 10])
+
 
 class PayloadRatioPlot:
     """Fig. 13.4: v_bo / (Isp g0) = ln n against lambda, one curve per structural ratio.
 
     Built once; :meth:`update` moves the curves. With ``payload_ratio`` given it
     also marks each curve at that payload ratio.
+
+    Parameters
+    ----------
+    narrow : bool, optional
+        Draw it 3.5 in wide, for a phone's screen (the book's figure is 7 in wide).
 
     Attributes
     ----------
@@ -53,10 +62,14 @@ class PayloadRatioPlot:
         curve; empty when no point is marked.
     message : matplotlib.text.Text
         The message shown in the figure; its text is empty when there is none.
+    dynamic : list of matplotlib.artist.Artist
+        The artists :meth:`update` changes while the axes and the legend stay as they
+        are (see :meth:`background`): a live view redraws only these over the rest.
     """
 
-    def __init__(self):
-        self.figure = _figure(3.6, margins=(0.62, 0.2, 0.52, 0.15, 0.0))
+    def __init__(self, *, narrow=False):
+        self.figure = _figure(3.6, width=NARROW_WIDTH if narrow else WIDTH,
+                              margins=(0.62, 0.2, 0.52, 0.15, 0.0))
         self.ax = self.figure.add_subplot()
         _style(self.ax, r"payload ratio $\lambda = m_{PL} / (m_E + m_p)$",
                r"dimensionless burnout speed $v_{bo} / (I_{sp}\, g_0)$")
@@ -68,11 +81,17 @@ class PayloadRatioPlot:
         self.point_marks = self.ax.plot([], [], "o", color=_INK, ms=6, zorder=4,
                                         markeredgecolor="white", visible=False)[0]
         self.readings = []
+        self.dynamic = [self.point_marks, self.message]  # and each curve, as it is made
+
+    def background(self):
+        """What the figure shows besides :attr:`dynamic`: the axes' limits and the legend."""
+        return (*self.ax.get_xlim(), *self.ax.get_ylim(), id(self.legend))
 
     def _line(self, k):
         while len(self.lines) <= k:
             color = COLORS[len(self.lines) % len(COLORS)]
             self.lines.append(self.ax.plot([], [], color=color, lw=2.0)[0])
+            self.dynamic.append(self.lines[-1])
         return self.lines[k]
 
     def update(self, *, structural_ratios, max_payload_ratio, payload_ratio=None):
@@ -165,6 +184,11 @@ class StageCountPlot:
     Built once; :meth:`update` moves the markers. With ``stages`` given it also
     rings the marker of that number of stages.
 
+    Parameters
+    ----------
+    narrow : bool, optional
+        Draw it 3.5 in wide, for a phone's screen (the book's figure is 7 in wide).
+
     Attributes
     ----------
     figure : matplotlib.figure.Figure
@@ -175,10 +199,14 @@ class StageCountPlot:
         The burnout speed of infinitely many stages [m/s].
     stages : int or None
         The number of stages ringed, as last given to :meth:`update`.
+    dynamic : list of matplotlib.artist.Artist
+        The artists :meth:`update` changes while the axes keep their limits (see
+        :meth:`background`): a live view redraws only these over the rest.
     """
 
-    def __init__(self):
-        self.figure = _figure(3.4, margins=(0.62, 0.2, 0.52, 0.15, 0.0))
+    def __init__(self, *, narrow=False):
+        self.figure = _figure(3.4, width=NARROW_WIDTH if narrow else WIDTH,
+                              margins=(0.62, 0.2, 0.52, 0.15, 0.0))
         self.ax = self.figure.add_subplot()
         _style(self.ax, "number of stages $N$", r"burnout speed $v_{bo}$ [km/s]")
         _pin_labels(self.ax)
@@ -191,13 +219,20 @@ class StageCountPlot:
                                            xytext=(0.0, 3.0), **note)
         # The symbol sits left of the value as a separate, unchanging text: mathtext is
         # parsed once, not on every redraw.
-        self.ax.annotate(r"$v_{bo})_\infty$ =", xy=(0.0, 0.0), xycoords=self.limit_text,
-                         xytext=(-3.0, 0.0), **note)
+        self.limit_symbol = self.ax.annotate(r"$v_{bo})_\infty$ =", xy=(0.0, 0.0),
+                                             xycoords=self.limit_text, xytext=(-3.0, 0.0),
+                                             **note)
         self.speed_line, = self.ax.plot([], [], "o", color=_BLUE, ms=7,
                                         markeredgecolor="white")
         self.point_mark, = self.ax.plot([], [], "o", ms=13, mfc="none", mec=_INK, mew=1.5,
                                         zorder=4)
         self.speeds, self.limit, self.stages = np.array([]), math.nan, None
+        self.dynamic = [self.limit_line, self.limit_text, self.limit_symbol, self.speed_line,
+                        self.point_mark]
+
+    def background(self):
+        """What the figure shows besides :attr:`dynamic`: the axes' limits."""
+        return (*self.ax.get_xlim(), *self.ax.get_ylim())
 
     def update(self, *, isp, payload_fraction, structural_ratio, max_stages, stages=None):
         """Redraw for these stage data (see stage_count_figure).
@@ -228,7 +263,10 @@ class StageCountPlot:
         self.limit_text.set_text(f"{limit:.3f} km/s, Eq. (13.61)")
         low = speed[0]
         self.ax.set_xlim(0.5, max_stages + 0.5)
-        self.ax.set_ylim(low - 0.15 * (limit - low), limit + 0.12 * (limit - low))
+        # out to round ticks (so that the limits stay put over small changes: a live figure
+        # redraws its points over axes drawn before), with room for the limit's label
+        ticks = _ROUND_TICKS.tick_values(low - 0.1 * (limit - low), limit + 0.12 * (limit - low))
+        self.ax.set_ylim(ticks[0], ticks[-1])
 
 
 def stage_count_figure(isp=350.0, payload_fraction=0.05, structural_ratio=0.15, max_stages=10):

@@ -15,6 +15,9 @@ WIDTH = 7.0
 DPI = 100
 """Resolution of the figures on screen [dots per inch]; 7 in are 700 px."""
 
+NARROW_WIDTH = 3.5
+"""Width of the one-column layout of the interactive figures [in], for a phone's screen."""
+
 COLORS = (
     "#3f90da", "#ffa90e", "#bd1f01", "#94a4a2", "#832db6",
     "#a96b59", "#e76300", "#b9ac70", "#717581", "#92dadd",
@@ -42,19 +45,20 @@ class _BookFigure(Figure):
         return buffer.getvalue()
 
 
-def _figure(height, *, margins=None):
-    """A new book-width figure ``height`` inches tall, laid out by constrained layout.
+def _figure(height, *, width=WIDTH, margins=None):
+    """A new figure ``width`` (the book's) by ``height`` inches, laid out by constrained layout.
 
-    ``margins`` = (left, right, bottom, top, wspace) fixes the subplot layout
-    instead (sides in inches, wspace as a fraction of the axes width): the
-    interactive figures redraw far faster without a layout engine.
+    ``margins`` = (left, right, bottom, top, space) fixes the subplot layout
+    instead (sides in inches, the space between panels as a fraction of their
+    width or height): the interactive figures redraw far faster without a
+    layout engine.
     """
     if margins is None:
-        return _BookFigure(figsize=(WIDTH, height), dpi=DPI, layout="constrained")
-    fig = _BookFigure(figsize=(WIDTH, height), dpi=DPI)
-    left, right, bottom, top, wspace = margins
-    fig.subplots_adjust(left=left / WIDTH, right=1 - right / WIDTH, bottom=bottom / height,
-                        top=1 - top / height, wspace=wspace)
+        return _BookFigure(figsize=(width, height), dpi=DPI, layout="constrained")
+    fig = _BookFigure(figsize=(width, height), dpi=DPI)
+    left, right, bottom, top, space = margins
+    fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height,
+                        top=1 - top / height, wspace=space, hspace=space)
     return fig
 
 

@@ -407,7 +407,6 @@ def test_figures_have_descriptive_alt(page):
     assert not bad, "figures without a descriptive alt text"
 
 
-EXPLORERS = ("gravity_turn_explorer", "payload_ratio_explorer", "stage_count_explorer")
 
 INSPECT_CONTROLS = """
 const rows = [...document.querySelectorAll(
@@ -431,11 +430,12 @@ def explorer_page(tmp_path_factory):
 
     from ipywidgets.embed import embed_minimal_html
 
-    from rocketlib import widgets
+    from rocketlib.widgets import EXPLORERS
+    from rocketlib.widgets.jupyter import ExplorerView
 
     folder = tmp_path_factory.mktemp("explorers")
     shutil.copytree(HTML_MANAGER, folder, dirs_exist_ok=True)
-    explorers = [getattr(widgets, name)() for name in EXPLORERS]
+    explorers = [ExplorerView(live.explorer()) for live in EXPLORERS.values()]
     embed_minimal_html(folder / "explorers.html", views=explorers, title="Explorers",
                        requirejs=False, embed_url="embed.js")
     httpd = http.server.ThreadingHTTPServer(
@@ -466,9 +466,13 @@ def test_explorer_controls_fit_and_move_from_the_keyboard(explorer_page, browser
         if browser.switch_to.active_element == handle:
             break
     assert browser.switch_to.active_element == handle, "Tab does not reach the first slider"
-    before = handle.get_attribute("aria-valuenow")
+    # The first slider is the pitchover tilt's, logarithmic: a key moves it 0.005 of a decade,
+    # and aria-valuenow shows the exponent to one decimal; the readout shows the tilt itself.
+    readout = handle.find_element(By.XPATH, "./ancestor::div[contains(@class,'widget-slider')]"
+                                  "//*[contains(@class,'widget-readout')]")
+    before = readout.text
     browser.switch_to.active_element.send_keys(Keys.ARROW_RIGHT)
-    assert handle.get_attribute("aria-valuenow") != before
+    assert readout.text != before
 
 
 # Upstream, in ipywidgets 8.1 / html-manager 1.0, not in our widgets: the sliders

@@ -1,15 +1,23 @@
 """The live book in headless Chromium: Python (Pyodide) running rocketlib's explorers.
 
-For each live figure (Figs 13.3, 13.4, 13.8) the test opens its page served from
-127.0.0.1 under a sub-path (/course/, as a static host would), checks that nothing of
-the runtime was requested before the click, clicks the figure's
-``[data-live-figure]`` button, waits for its controls, moves one, and asserts that
-the image and the readout changed. Every request of the page and of its worker must
-go to the book's own server (Chromium's network log covers dedicated workers; the
-server's own log is checked too). Timings go to _build/live-timings.json.
+For each live figure (Figs 13.3, 13.4, 13.8: rocketlib.widgets.EXPLORERS) the test opens
+its page served from 127.0.0.1 under a sub-path (/course/, as a static host would), checks
+that nothing of the runtime was requested before the click, clicks the figure's
+``[data-live-figure]`` button, waits for its controls, moves one, and asserts that the
+image and the readout changed. Every request of the page and of its worker must go to the
+book's own server (Chromium's network log covers dedicated workers; the server's own log
+is checked too). Timings go to _build/live-timings.json; the budgets are measured by
+``make bench-live-browser``, not here.
 
-``make browser`` runs Fig. 13.3 only (the five-minute ``make test``); ``make
-test-live`` (LIVE_ALL=1) runs all three, and in JupyterLite: Run All on every notebook (each
+What the page shows must be true: the pitchover box and its tilt slider agree everywhere;
+a bad entry is refused with its reason and the last good value kept; the points read off
+stay on the figure; the text alternative describes the figure as drawn; one Python serves
+every figure of a page; a reload starts from the browser's Cache Storage; the start can be
+cancelled; on a wide screen the figure stays in view while its controls move, on a phone
+it is drawn in one column.
+
+``make browser`` runs the checks of Fig. 13.3 only (the five-minute ``make test``); ``make
+test-live`` (LIVE_ALL=1) runs all of them, and in JupyterLite: Run All on every notebook (each
 opened from its page's launcher; no error output, the exercises' solutions pass ``check``),
 a slider of an explorer there redrawing its figure, and the notice that a copy the reader
 saved from an older version of a notebook is not the book's (the copy is kept).
@@ -18,6 +26,7 @@ saved from an older version of a notebook is not the book's (the copy is kept).
 import http.server
 import json
 import os
+import re
 import threading
 import time
 from functools import partial
@@ -33,19 +42,33 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.expected_conditions import staleness_of
 from selenium.webdriver.support.ui import WebDriverWait
 
+from rocketlib import G0, simulate_gravity_turn
+from rocketlib.widgets import EXPLORERS
+
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 TIMINGS = ROOT / "_build" / "live-timings.json"
+SCREENSHOTS = ROOT / "_build" / "screenshots" / "live"
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
 CHROMEDRIVER = Path(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
 PREFIX = "/course/"
 LIVE = HTML / "_static" / "live" / "manifest.json"
-FIGURES = {
-    "13.3": "book/13_4_rocket_performance.html",
-    "13.4": "book/13_5_restricted_staging.html",
-    "13.8": "book/13_5_restricted_staging.html",
-}
-CHOSEN = list(FIGURES) if os.environ.get("LIVE_ALL") else ["13.3"]
+AXE = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"  # make browser
+# axe-core on the live figures' boxes only (the pages themselves: tests/browser/test_browser.py)
+RUN_AXE = """
+const done = arguments[arguments.length - 1];
+axe.run({include: [...document.querySelectorAll('.live-figure')]},
+        {resultTypes: ['violations'], preload: false})
+  .then((r) => done(r.violations.filter((v) => ['serious', 'critical'].includes(v.impact))
+    .map((v) => ({id: v.id, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5)}))),
+        (error) => done([{id: 'axe failed', nodes: [String(error)]}]));
+"""
+PAGES = {"13.3": "book/13_4_rocket_performance.html", "13.4": "book/13_5_restricted_staging.html",
+         "13.8": "book/13_5_restricted_staging.html"}
+NUMBERS = {live.number: figure_id for figure_id, live in EXPLORERS.items()}
+ALL = bool(os.environ.get("LIVE_ALL"))
+CHOSEN = list(NUMBERS) if ALL else ["13.3"]
+needs_all = pytest.mark.skipif(not ALL, reason="in make test-live (LIVE_ALL=1)")
 
 pytestmark = [
     pytest.mark.skipif(not (CHROMIUM.exists() and CHROMEDRIVER.exists()),
@@ -109,65 +132,268 @@ def _outside(urls, server):
             and not u.startswith(("data:", "blob:", "about:"))]
 
 
-@pytest.mark.parametrize("number", CHOSEN)
-def test_live_figure(browser, server, number):
+class Live:
+    """A live figure on the page open in the browser: its box, its image and its controls."""
+
+    def __init__(self, browser, number):
+        self.browser = browser
+        self.number = number
+        self.button = browser.find_element(By.CSS_SELECTOR, f'[data-live-figure="{number}"]')
+        self.box = self.button.find_element(
+            By.XPATH, "./ancestor::div[contains(@class,'live-figure')]")
+        self.figure = browser.find_element(By.ID, NUMBERS[number])
+        self.image = self.figure.find_element(By.TAG_NAME, "img")
+
+    def start(self, timeout=90):
+        """Click the button and wait for the controls; the seconds it took."""
+        clicked = time.perf_counter()
+        self.browser.execute_script("arguments[0].scrollIntoView(); arguments[0].click();",
+                                    self.button)
+        WebDriverWait(self.browser, timeout, poll_frequency=0.1).until(
+            lambda d: self.box.find_elements(By.CSS_SELECTOR, ".live-controls input")
+            or "stopped" in self.box.text or "could not" in self.box.text)
+        assert self.box.find_elements(By.CSS_SELECTOR, ".live-controls"), self.box.text
+        return time.perf_counter() - clicked
+
+    def frame(self):
+        return int(self.image.get_attribute("data-live-frame") or 0)
+
+    def control(self, name):
+        return self.box.find_element(By.CSS_SELECTOR, f'.live-controls [name="{name}"]')
+
+    def readout(self):
+        return self.box.find_element(By.CSS_SELECTOR, ".live-readout").text
+
+    def message(self):
+        return self.box.find_element(By.CSS_SELECTOR, ".live-message").text
+
+    def after(self, action):
+        """Do ``action`` and wait for the next frame from Python; the milliseconds it took."""
+        frame, started = self.frame(), time.perf_counter()
+        action()
+        WebDriverWait(self.browser, 30, poll_frequency=0.01).until(
+            lambda d: self.frame() > frame)
+        return (time.perf_counter() - started) * 1e3
+
+    def key(self, name, key):
+        element = self.control(name)
+        return self.after(lambda: element.send_keys(key))
+
+    def type(self, name, text):
+        """Type ``text`` into the number box ``name`` and press Enter."""
+        box = self.control(name)
+        box.send_keys(Keys.CONTROL, "a")
+        return self.after(lambda: box.send_keys(Keys.BACKSPACE, text, Keys.ENTER) if text
+                          else box.send_keys(Keys.BACKSPACE, Keys.ENTER))
+
+
+def _open(browser, server, number):
+    """Load the page of Fig. ``number`` afresh; its Live, before any click."""
     browser.get_log("performance")
     PrefixHandler.requests.clear()
-    browser.get(server + FIGURES[number])
-    button = browser.find_element(By.CSS_SELECTOR, f'[data-live-figure="{number}"]')
-    assert button.is_displayed(), "the live button stays hidden: live.js did not run"
-    before = _requested_urls(browser)
-    assert not [u for u in before if "/_static/live/" in u and not u.split("?")[0].endswith(
-        ("live.js", "live.css"))], "runtime files were requested before the click"
-    figure = browser.find_element(By.ID, button.get_attribute("data-figure-id"))
-    image = figure.find_element(By.TAG_NAME, "img")
-    static_src = image.get_attribute("src")
+    browser.get(server + PAGES[number])
+    live = Live(browser, number)
+    assert live.button.is_displayed(), "the live button stays hidden: live.js did not run"
+    return live
 
-    clicked = time.perf_counter()
-    browser.execute_script("arguments[0].scrollIntoView(); arguments[0].click();", button)
-    box = button.find_element(By.XPATH, "./ancestor::div[contains(@class,'live-figure')]")
-    WebDriverWait(browser, 90, poll_frequency=0.1).until(
-        lambda d: box.find_elements(By.CSS_SELECTOR, ".live-controls input, .live-controls select")
-        or "stopped" in box.text or "could not" in box.text)
-    ready_s = time.perf_counter() - clicked
-    assert box.find_elements(By.CSS_SELECTOR, ".live-controls"), box.text
-    assert image.get_attribute("src") != static_src and image.get_attribute("data-live-frame")
-    readout = box.find_element(By.CSS_SELECTOR, ".live-readout").text
 
-    # Move the last slider from the keyboard, a few steps: a setting that changes the results
-    # the readout states (drag coefficient; the chosen point of Figs 13.4 and 13.8).
-    control = box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[-1]
-    frames, readouts = [], []
-    for key in [Keys.ARROW_LEFT] * 3 + [Keys.ARROW_RIGHT] * 6:
-        frame = int(image.get_attribute("data-live-frame"))
-        value = control.get_attribute("value")
-        moved = time.perf_counter()
-        control.send_keys(key)
-        if control.get_attribute("value") == value:
-            continue  # at the end of its range: nothing to redraw
-        WebDriverWait(browser, 30, poll_frequency=0.01).until(
-            lambda d, f=frame: int(image.get_attribute("data-live-frame")) > f)
-        frames.append((time.perf_counter() - moved) * 1e3)
-        readouts.append(box.find_element(By.CSS_SELECTOR, ".live-readout").text)
-    assert len(frames) >= 3, "the slider did not move"
-    assert any(r != readout for r in readouts), "the readout did not change after the moves"
+def _runtime_requests(urls):
+    return [u for u in urls if "/_static/live/" in u
+            and not u.split("?")[0].endswith(("live.js", "live.css"))]
 
+
+def _only_the_book(browser, server):
     urls = _requested_urls(browser)
     assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
     assert all(p.startswith(PREFIX) for p in PrefixHandler.requests), \
         [p for p in PrefixHandler.requests if not p.startswith(PREFIX)]
     errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     assert not errors, errors
+    return urls
 
+
+def _record(key, value):
     timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
+    timings[key] = value
+    TIMINGS.write_text(json.dumps(timings, indent=1, sort_keys=True) + "\n")
+
+
+@pytest.mark.parametrize("number", CHOSEN)
+def test_live_figure(browser, server, number):
+    live = _open(browser, server, number)
+    assert not _runtime_requests(_requested_urls(browser)), "runtime requested before the click"
+    static_src = live.image.get_attribute("src")
+    ready_s = live.start()
+    assert live.image.get_attribute("src") != static_src and live.frame() >= 1
+    readout = live.readout()
+    for row in live.box.find_elements(By.CSS_SELECTOR, ".live-control"):  # every one labelled
+        field = row.find_element(By.CSS_SELECTOR, "input, fieldset")
+        name = (field.get_attribute("aria-label") or browser.execute_script(
+            "const e = arguments[0]; return e.labels && e.labels.length ? e.labels[0].textContent"
+            " : (e.querySelector('legend') || {}).textContent;", field))
+        assert name and len(name.strip()) >= 3
+    # Move the last slider from the keyboard, a few steps: a setting that changes the results
+    # the readout states (drag coefficient; the point read off in Figs 13.4 and 13.8).
+    slider = live.box.find_elements(By.CSS_SELECTOR, '.live-controls input[type="range"]')[-1]
+    name = slider.get_attribute("name")
+    frames, readouts = [], []
+    for key in [Keys.ARROW_LEFT] * 3 + [Keys.ARROW_RIGHT] * 6:
+        value = slider.get_attribute("value")
+        if value == slider.get_attribute("min" if key == Keys.ARROW_LEFT else "max"):
+            continue  # at the end of its range: nothing to redraw
+        frames.append(live.key(name, key))
+        readouts.append(live.readout())
+    assert len(frames) >= 3, "the slider did not move"
+    assert any(r != readout for r in readouts), "the readout did not change after the moves"
+    _only_the_book(browser, server)
     frames.sort()
-    timings[number] = {
-        "click_to_live_s": round(ready_s, 2),
-        "page_ready_ms": int(box.get_attribute("data-live-ready-ms")),
-        "move_to_new_image_ms_median": round(frames[len(frames) // 2]),
-        "python_redraw_ms_last": int(box.get_attribute("data-live-last-ms")),
-    }
-    TIMINGS.write_text(json.dumps(timings, indent=1) + "\n")
+    _record(number, {"click_to_live_s": round(ready_s, 2),
+                     "move_to_new_image_ms_median_with_webdriver": round(frames[len(frames) // 2]),
+                     "move_to_new_image_ms_last_in_page":
+                         int(live.box.get_attribute("data-live-move-ms"))})
+
+
+def test_fig_13_3_controls_tell_the_truth(browser, server):
+    live = _open(browser, server, "13.3")
+    live.start()
+    # It starts at the chapter's values: the ascent of Example 13.3's gamma_0 = 89.85 deg
+    # (it used to drift to 89.850376 deg), the vehicle as the registry sets it up.
+    turn = EXPLORERS["fig-13-3"]
+    c, m0 = {control.name: control.value for control in turn.controls}, turn.fixed["m0"]
+    r = simulate_gravity_turn(
+        m0=m0, thrust=c["thrust_to_weight"] * m0 * G0, isp=c["isp"], mass_ratio=c["mass_ratio"],
+        diameter=c["diameter"], drag_coefficient=c["drag_coefficient"],
+        pitchover_altitude=c["pitchover_altitude"], pitchover_angle_deg=89.85)
+    assert f"γ = {r.burnout_gamma_deg:.2f}°" in live.readout()
+    assert f"h = {r.burnout_altitude / 1e3:.1f} km" in live.readout()
+    angle, tilt = live.control("pitchover_angle_deg"), live.control("pitchover_tilt_deg")
+    assert angle.get_attribute("value") == "89.85"
+    # The box and the tilt slider agree over the whole range (the tilt used to stop at
+    # 1.905 deg, and its next arrow key set gamma_0 = 88.07 deg).
+    live.type("pitchover_angle_deg", "85")
+    assert tilt.get_attribute("aria-valuetext") == "5 deg"
+    live.key("pitchover_tilt_deg", Keys.ARROW_RIGHT)
+    assert float(angle.get_attribute("value")) == pytest.approx(84.94, abs=0.01)
+    live.type("pitchover_angle_deg", "89.85")
+    before = live.readout()
+    # A bad entry is refused with its reason; the last good value is kept and shown.
+    for typed, reason in (("89,85", "write the decimal point as '.'"), ("", "enter a number"),
+                          ("abc", "is not a number"), ("-5", "-5 is outside 10 to 90 deg")):
+        live.type("pitchover_angle_deg", typed)
+        assert reason in live.message() and "kept 89.85 deg" in live.message(), typed
+        assert angle.get_attribute("aria-invalid") is not None
+        assert angle.get_attribute("value") == "89.85" and live.readout() == before
+    live.type("pitchover_angle_deg", "89.8")
+    assert live.message() == "" and angle.get_attribute("aria-invalid") is None
+    # The text alternative describes the figure drawn, its parts kept apart.
+    alt = live.image.get_attribute("alt")
+    assert alt.startswith("Fig. 13.3, the gravity turn") and "km; max q:" in alt
+    # At impact: no "-0.00 km", and the text alternative says that it falls back.
+    live.key("thrust_to_weight", Keys.ARROW_LEFT)  # 1.35: falls back (Section 13.4)
+    live.type("pitchover_angle_deg", "85")
+    for _ in range(3):
+        live.key("thrust_to_weight", Keys.ARROW_LEFT)  # 1.20
+    assert "falls back" in live.readout() and not re.search(r"-0\.0+\b", live.readout())
+    alt = live.image.get_attribute("alt")
+    assert "falls back: impact at t =" in alt and "burnout" not in alt
+    _only_the_book(browser, server)
+
+
+@needs_all
+def test_figs_13_4_and_13_8_share_one_python_and_read_off_on_the_axis(browser, server):
+    fig_13_8 = _open(browser, server, "13.8")
+    fig_13_8.start()
+    fig_13_4 = Live(browser, "13.4")
+    fig_13_4.start()
+    assert fig_13_4.box.get_attribute("data-live-warm") == "1"  # no second Python
+    urls = _only_the_book(browser, server)
+    assert sum(u.endswith("/worker.js") for u in urls) == 1
+    # Fig. 13.8: the point read off is never beyond the largest N drawn (N = 1 and a
+    # read-off at 20 stages used to show one point and a readout of 20 stages).
+    stages, largest = fig_13_8.control("stages"), fig_13_8.control("max_stages")
+    browser.execute_script("arguments[0].scrollIntoView({block: 'center'})", largest)
+    while int(largest.get_attribute("value")) > 1:
+        fig_13_8.key("max_stages", Keys.ARROW_LEFT)
+    assert stages.get_attribute("max") == "1" and stages.get_attribute("value") == "1"
+    assert fig_13_8.readout().startswith("1 stage:")
+    # Fig. 13.4: the payload ratio read off stays on the axis.
+    point, axis = fig_13_4.control("payload_ratio"), fig_13_4.control("max_payload_ratio")
+    for _ in range(5):
+        fig_13_4.key("max_payload_ratio", Keys.ARROW_LEFT)  # 0.50 -> 0.25
+    assert float(point.get_attribute("max")) == pytest.approx(0.25)
+    assert float(point.get_attribute("value")) <= float(axis.get_attribute("value"))
+    fig_13_4.key("payload_ratio", Keys.END)
+    assert float(point.get_attribute("value")) == pytest.approx(0.25)
+    # a structural ratio is a checkbox; none chosen says so
+    for box in fig_13_4.box.find_elements(By.CSS_SELECTOR, 'input[type="checkbox"]:checked'):
+        browser.execute_script("arguments[0].scrollIntoView({block: 'end'})", box)
+        fig_13_4.after(box.click)
+    assert "Choose at least one structural ratio." in fig_13_4.readout()
+    if AXE.exists():  # both figures live: their controls, readouts and messages
+        browser.execute_script(AXE.read_text())
+        assert browser.execute_async_script(RUN_AXE) == []
+
+
+@needs_all
+def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, server):
+    live = _open(browser, server, "13.3")
+    live.start()
+    keys = browser.execute_async_script(
+        "caches.keys().then(arguments[arguments.length - 1])")
+    assert [k for k in keys if k.startswith("rocketlib-live-")], keys
+    # The reload asks the network for the manifest only: the rest comes from Cache Storage.
+    live = _open(browser, server, "13.3")
+    live.start()
+    fetched = _runtime_requests(_only_the_book(browser, server))
+    assert [u for u in fetched if not u.endswith(("worker.js", "manifest.json"))] == [], fetched
+    # Cancel during the start: the book's figure comes back and no Python keeps loading.
+    live = _open(browser, server, "13.3")
+    static_src = live.image.get_attribute("src")
+    browser.execute_script("arguments[0].click()", live.button)
+    cancel = WebDriverWait(browser, 10).until(lambda d: live.box.find_element(
+        By.CSS_SELECTOR, ".live-progress button"))
+    assert live.box.find_element(By.CSS_SELECTOR, ".live-progress progress").is_displayed()
+    cancel.click()
+    assert "Cancelled" in live.box.find_element(By.CSS_SELECTOR, ".live-status").text
+    assert live.image.get_attribute("src") == static_src and live.button.is_enabled()
+    assert not live.box.find_elements(By.CSS_SELECTOR, ".live-controls")
+
+
+def _in_view(browser, element):
+    return browser.execute_script(
+        "const r = arguments[0].getBoundingClientRect();"
+        "return r.top >= -1 && r.bottom <= window.innerHeight + 1;", element)
+
+
+@needs_all
+@pytest.mark.parametrize("size", [(1280, 900), (390, 844)])
+def test_live_figures_fit_the_screen(browser, server, size):
+    width, height = size
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {
+        "width": width, "height": height, "deviceScaleFactor": 1, "mobile": width < 600})
+    try:
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        for number in ("13.3", "13.8"):
+            live = _open(browser, server, number)
+            live.start()
+            last = live.box.find_elements(By.CSS_SELECTOR, ".live-control")[-1]
+            browser.execute_script("arguments[0].scrollIntoView({block: 'end'})", last)
+            time.sleep(0.3)
+            natural = browser.execute_script("return arguments[0].naturalWidth", live.image)
+            if width >= 1000:  # the figure stays in view while its last control is in use
+                assert _in_view(browser, live.image) and _in_view(browser, last)
+            else:  # one column, as wide as the screen allows, nothing cut
+                assert natural <= width - 20
+                scroller = browser.execute_script(
+                    "const b = arguments[0].closest('.legible-scroll');"
+                    "return b ? [b.scrollWidth, b.clientWidth] : null", live.image)
+                assert scroller is None or scroller[0] <= scroller[1] + 1
+                assert browser.execute_script(
+                    "return document.documentElement.scrollWidth") <= width
+            browser.execute_script("arguments[0].scrollIntoView()", live.figure)
+            browser.save_screenshot(str(SCREENSHOTS / f"fig-{number}-{width}x{height}.png"))
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
 
 
 LITE = HTML / "_lite"
@@ -264,12 +490,6 @@ def _check_only_the_books_origin(browser, server):
     assert not _outside(urls, server), f"requests outside the book: {_outside(urls, server)}"
     assert all(p.startswith(PREFIX) for p in PrefixHandler.requests), \
         [p for p in PrefixHandler.requests if not p.startswith(PREFIX)]
-
-
-def _record(key, value):
-    timings = json.loads(TIMINGS.read_text()) if TIMINGS.exists() else {}
-    timings[key] = value
-    TIMINGS.write_text(json.dumps(timings, indent=1, sort_keys=True) + "\n")
 
 
 @pytest.mark.parametrize("name", LITE_NOTEBOOKS)
@@ -392,7 +612,7 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
 
 def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):
     """From file:// the page still reads, and a click explains instead of failing."""
-    browser.get((HTML / FIGURES["13.3"]).as_uri())
+    browser.get((HTML / PAGES["13.3"]).as_uri())
     button = browser.find_element(By.CSS_SELECTOR, '[data-live-figure="13.3"]')
     assert button.is_displayed()
     browser.execute_script("arguments[0].scrollIntoView(); arguments[0].click();", button)

@@ -15,9 +15,11 @@ const { loadPyodide } = require(path.join(runtime, "pyodide", "pyodide.js"));
 
 const started = Date.now();
 const pyodide = await loadPyodide({ indexURL: path.join(runtime, "pyodide") + "/" });
-await pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
+// Everything the book ships (the tests reach scipy and ipywidgets too) and the test wheels;
 // rocketlib itself comes from the working tree (mounted below), not from its wheel.
-const wheels = manifest.wheels.filter((w) => !w.startsWith("rocketlib-"));
+await pyodide.loadPackage(manifest.packages.concat(manifest.lite_packages),
+  { messageCallback: () => {} });
+const wheels = manifest.lite_wheels.concat(manifest.test_wheels);
 await pyodide.loadPackage(wheels.map((w) => path.join(runtime, "wheels", w)), { messageCallback: () => {} });
 pyodide.FS.mkdirTree("/repo");
 pyodide.FS.mount(pyodide.FS.filesystems.NODEFS, { root: repo }, "/repo");

@@ -1,14 +1,16 @@
 """Sphinx extension: the HTML book made live, with Python running in the reader's browser.
 
-* Beside each of Figs 13.3, 13.4 and 13.8 (the figures whose names are in
-  ``FIGURES``) it puts a ``<button data-live-figure="13.3">``. A click runs the
-  figure's explorer of :mod:`rocketlib.widgets` under Pyodide in a Web Worker
-  (``live.js``, ``worker.js``, ``host.py``) and swaps the static image for the live
-  one. The button is ``hidden`` until the script runs, so a page read without
-  JavaScript shows the static figure and no dead control.
+* Beside each figure of rocketlib's explorer registry (``rocketlib.widgets.EXPLORERS``:
+  Figs 13.3, 13.4 and 13.8, by their names in the book) it puts a ``<button
+  data-live-figure="13.3">``. A click runs the figure's explorer under Pyodide in the
+  page's one Web Worker, which serves every live figure of the page (``live.js``,
+  ``worker.js``, ``host.py``), and swaps the static image for the live one. The button
+  is ``hidden`` until the script runs, so a page read without JavaScript shows the
+  static figure and no dead control.
 * It copies the verified runtime (``runtime.py``: Pyodide, the closure of the
-  packages the explorers import, rocketlib's wheel) into ``_static/live/``, with the
-  licence texts of all of it in ``_static/live/THIRD-PARTY-NOTICES`` (``notices.py``).
+  packages the explorers and JupyterLite import, rocketlib's wheel, the bytecode of
+  what the live figures import) into ``_static/live/``, with the licence texts of all
+  of it in ``_static/live/THIRD-PARTY-NOTICES`` (``notices.py``).
 * Nothing of the runtime is requested before a click: pages only carry the small
   ``live.js`` and ``live.css``.
 * On every notebook page it puts a ``data-live-notebook`` link that opens the page's
@@ -20,38 +22,33 @@
 
 Where the runtime cannot be fetched (no registry), the book builds without the live
 parts and says so; no button is inserted. A file that does not match its pinned hash
-stops the build.
-Set ``LIVE_BOOK=0`` to build without them on purpose.
+stops the build. The Sphinx setting ``live_book`` (``_config.yml``; ``make book LIVE=0``
+sets it false) builds without them on purpose.
 """
 
 from __future__ import annotations
 
 import importlib.util
-import os
 import shutil
 from pathlib import Path
 
 from docutils import nodes
 from sphinx.util import logging
 
+from rocketlib.widgets import EXPLORERS
+
 from . import lite, notebooks, notices, runtime
 
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
 
-# figure name (its id in the page) -> (the chapter's figure number, explorer function)
-FIGURES = {
-    "fig-13-3": ("13.3", "gravity_turn_explorer"),
-    "fig-13-4": ("13.4", "payload_ratio_explorer"),
-    "fig-13-8": ("13.8", "stage_count_explorer"),
-}
 ASSETS = ("live.js", "live.css", "worker.js", "host.py")
 
 
 def _init(app):
     app.live_pages = set()
     app.live_ok = app.lite_ok = False
-    if os.environ.get("LIVE_BOOK", "1") == "0" or app.builder.name != "html":
+    if not app.config.live_book or app.builder.name != "html":
         return
     try:
         runtime.fetch()
@@ -80,11 +77,11 @@ def _outdated(app, env, added, changed, removed):
     return list(env.found_docs)
 
 
-def _button(number, explorer, figure_id):
+def _button(number, figure_id):
     return (
         f'<div class="live-figure">'
         f'<button type="button" class="live-button" hidden data-live-figure="{number}" '
-        f'data-explorer="{explorer}" data-figure-id="{figure_id}">'
+        f'data-figure-id="{figure_id}">'
         f"Run Fig. {number} live in your browser</button>"
         f'<p class="live-status" role="status" aria-live="polite"></p></div>'
     )
@@ -112,11 +109,10 @@ def _insert(app, doctree, docname):
             section.insert(1, nodes.raw("", _launcher(docname), format="html"))
             app.live_pages.add(docname)
     for figure in list(doctree.findall(nodes.figure)):
-        found = [i for i in figure["ids"] if i in FIGURES]
+        found = [i for i in figure["ids"] if i in EXPLORERS]
         if not found:
             continue
-        number, explorer = FIGURES[found[0]]
-        raw = nodes.raw("", _button(number, explorer, found[0]), format="html")
+        raw = nodes.raw("", _button(EXPLORERS[found[0]].number, found[0]), format="html")
         # after the cell output that holds the figure, not inside the figure
         anchor = figure.parent if isinstance(figure.parent, nodes.container) else figure
         anchor.parent.insert(anchor.parent.index(anchor) + 1, raw)
@@ -158,6 +154,7 @@ def _finish(app, exception):
     manifest = runtime.assemble(dest)
     for name in ASSETS:
         shutil.copy2(HERE / name, dest / name)
+    manifest = runtime.stamp(dest)  # the files' own id, for the readers' Cache Storage
     notices.write_notices(dest)
     logger.info(f"live book: Pyodide {manifest['pyodide']}, {len(manifest['packages'])} packages, "
                 f"{manifest['bytes'] / 1e6:.1f} MB in {dest}, live parts on "
@@ -171,6 +168,8 @@ def _finish(app, exception):
 
 
 def setup(app):
+    # False: the book without its live parts (no button, no runtime, no JupyterLite)
+    app.add_config_value("live_book", True, "env", [bool])
     app.connect("builder-inited", _init)
     app.connect("env-get-outdated", _outdated)
     app.connect("doctree-resolved", _insert)

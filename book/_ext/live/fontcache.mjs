@@ -13,8 +13,7 @@ const runtime = path.resolve(process.argv[2]);
 const manifest = JSON.parse(fs.readFileSync(path.join(runtime, "manifest.json"), "utf8"));
 const { loadPyodide } = require(path.join(runtime, "pyodide", "pyodide.js"));
 const pyodide = await loadPyodide({ indexURL: path.join(runtime, "pyodide") + "/" });
-await pyodide.loadPackage(manifest.packages.filter((p) => p !== "ipython"),
-  { messageCallback: () => {} });
+await pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
 const text = pyodide.runPython(`
 import os
 os.environ["MPLBACKEND"] = "Agg"

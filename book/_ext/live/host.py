@@ -1,12 +1,13 @@
-"""The Python side of a live figure: one rocketlib explorer, driven from the page.
+"""The Python side of the live book: one Python per page, serving every live part on it.
 
-The worker (worker.js) runs this under Pyodide. It builds the very explorer that
-Jupyter shows (``rocketlib.widgets.<name>()``) and lets the page drive it with
-plain values: ``describe()`` lists its controls from their ipywidgets traits, so
-that the page can draw them as ordinary HTML inputs, and ``set(values)`` sets
-``controls[name].value``, which makes the explorer re-simulate and redraw
-exactly as a slider move in Jupyter does. No widget front end, no kernel and no
-second implementation of any explorer: only this thin bridge.
+The worker (worker.js) runs this under Pyodide once per page. Each live part of the page
+is a client with an id of its own; today a client is a figure's explorer of
+:mod:`rocketlib.widgets` (the very model Jupyter shows), looked up in its registry by the
+figure's id. The page drives a client with plain values: ``open`` describes its controls
+(:meth:`rocketlib.widgets.Explorer.describe`) so that the page can draw them as HTML
+inputs, ``set`` hands the explorer a value as the reader gave it (the explorer checks it),
+and ``frame`` gives the pixels of its figure. No widget front end, no kernel and no second
+implementation of any explorer: only this table of clients.
 """
 
 from __future__ import annotations
@@ -14,89 +15,46 @@ from __future__ import annotations
 import json
 import time
 
-from rocketlib import widgets
-
-# ipywidgets class name -> the kind of HTML control the page draws for it
-_KINDS = {
-    "FloatSlider": "range",
-    "IntSlider": "range",
-    "FloatLogSlider": "logrange",
-    "BoundedFloatText": "number",
-    "BoundedIntText": "number",
-    "FloatText": "number",
-    "IntText": "number",
-    "SelectMultiple": "multiselect",
-    "Dropdown": "select",
-    "Checkbox": "checkbox",
-}
-
-
-def _describe(name, control):
-    kind = _KINDS.get(type(control).__name__)
-    if kind is None:
-        raise TypeError(f"the live page cannot draw a {type(control).__name__} ({name})")
-    spec = {"name": name, "kind": kind, "label": control.description,
-            "tooltip": getattr(control, "tooltip", None) or ""}
-    if kind in ("range", "logrange", "number"):
-        spec.update(min=control.min, max=control.max, step=control.step, value=control.value,
-                    integer=isinstance(control.value, int),
-                    format=getattr(control, "readout_format", "") or "")
-        if kind == "logrange":
-            spec["base"] = control.base
-    elif kind in ("select", "multiselect"):
-        values = list(control._options_values)
-        spec["options"] = list(control._options_labels)
-        chosen = control.value if kind == "multiselect" else (control.value,)
-        spec["value"] = [values.index(v) for v in chosen if v in values]
-    else:
-        spec["value"] = bool(control.value)
-    return spec
+from rocketlib.widgets import EXPLORERS
 
 
 class Host:
-    """One explorer of :mod:`rocketlib.widgets`, by its function's name."""
+    """The live parts of one page, by client id."""
 
-    def __init__(self, explorer_name):
+    def __init__(self):
+        self.clients = {}
+
+    def open(self, client, figure_id, narrow):
+        """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""
         started = time.perf_counter()
-        self.explorer = getattr(widgets, explorer_name)()
-        self.build_ms = (time.perf_counter() - started) * 1e3
+        explorer = EXPLORERS[figure_id].explorer(narrow=bool(narrow))
+        self.clients[client] = explorer
+        return json.dumps({"controls": explorer.describe(), "state": explorer.state(),
+                           "ms": (time.perf_counter() - started) * 1e3})
 
-    def describe(self):
-        """The controls as a JSON list, in the explorer's order."""
-        return json.dumps([_describe(n, c) for n, c in self.explorer.controls.items()])
+    def set(self, client, values_json):
+        """Hand ``{name: value}`` to the client's explorer (option indices for choices).
 
-    def values(self):
-        """Every control's current value (as ``describe`` gives it), by name, as JSON.
-
-        Controls may be linked (one control sets another); the page updates its inputs
-        from this after every redraw.
+        Returns its state as JSON, with ``ms``, the Python time of the update.
         """
-        return json.dumps({n: _describe(n, c)["value"] for n, c in self.explorer.controls.items()})
-
-    def readout(self):
-        """The explorer's readout (HTML text), or '' where it has none."""
-        readout = getattr(self.explorer, "readout", None)
-        return "" if readout is None else str(readout.value)
-
-    def set(self, values_json):
-        """Apply ``{name: value}`` (option indices for selections); return the redraw time [ms]."""
         started = time.perf_counter()
+        explorer = self.clients[client]
         for name, value in json.loads(values_json).items():
-            control = self.explorer.controls[name]
-            kind = _KINDS[type(control).__name__]
-            if kind in ("select", "multiselect"):
-                options = list(control._options_values)
-                picked = tuple(options[i] for i in value)
-                value = picked if kind == "multiselect" else picked[0]
-            elif kind == "checkbox":
-                value = bool(value)
-            elif isinstance(control.value, int):
-                value = int(round(value))
-            else:
-                value = float(value)
-            control.value = value  # the explorer's observer re-simulates and redraws
-        return (time.perf_counter() - started) * 1e3
+            control = explorer.controls[name]
+            if control.kind == "choices":
+                value = tuple(control.options[i][1] for i in value
+                              if isinstance(i, int) and 0 <= i < len(control.options))
+            explorer.set(name, value)
+        return json.dumps({"state": explorer.state(), "ms": (time.perf_counter() - started) * 1e3})
 
-    def image(self):
-        """The current PNG of the figure."""
-        return self.explorer.image.value
+    def frame(self, client):
+        """The client's figure as drawn now: (width, height, RGBA bytes) and the render time."""
+        started = time.perf_counter()
+        width, height, pixels = self.clients[client].rgba()
+        return width, height, bytes(pixels), (time.perf_counter() - started) * 1e3
+
+    def close(self, client):
+        """Forget ``client`` (its figure is closed)."""
+        explorer = self.clients.pop(client, None)
+        if explorer is not None:
+            explorer.figure.clear()

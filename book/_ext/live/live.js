@@ -1,9 +1,12 @@
 // The live book, page side. The page reads without this script: the static figure is
 // the figure. With it, each [data-live-figure] button (hidden until this script runs,
-// so no dead button is ever shown) starts the figure's explorer in Python in this
-// browser (worker.js) on a click, and nothing is downloaded before that click. The
-// explorer's controls are drawn here as plain HTML inputs from the description the
-// Python side gives; each move is sent back to Python, which re-simulates and redraws.
+// so no dead button is ever shown) runs the figure's explorer in Python in this browser
+// on a click, and nothing is downloaded before that click. One Python (worker.js) serves
+// every live figure of the page: the first click starts it, the next ones only open their
+// explorer in it. The explorer's controls are drawn here as plain HTML inputs from the
+// description Python gives; each move is sent back to Python, which checks the value,
+// re-simulates and redraws. While live, the figure sits with its controls in one box and,
+// on a wide screen, stays in view (sticky) while the controls scroll under it.
 "use strict";
 (() => {
   const script = document.currentScript;
@@ -11,173 +14,302 @@
   const servedAsFile = location.protocol === "file:";
   const NEEDS_SERVER = "Live figures and notebooks run Python in your browser, which needs a web " +
     "server (HTTP): this page was opened as a file. Serve the book, for example with `make serve`.";
+  const NARROW_PX = 600; // below this column width the figure is drawn in one column
+  const LEGIBLE = 9 / 12.5; // book.js: a figure is never shown below 72 % of its size
 
-  const fmt = (value, format, integer) => {
-    const m = /\.(\d+)([fe])/.exec(format || "");
-    if (integer) return String(Math.round(value));
-    if (m) return m[2] === "e" ? value.toExponential(+m[1]) : value.toFixed(+m[1]);
-    return String(+value.toPrecision(6));
-  };
+  // --- the page's one Python, shared by every live figure on it ------------------------
+  let worker = null;
+  const clients = new Map(); // client id -> its handlers
+  let progress = null; // the last progress of the start, for clients that join it
 
-  function control(spec, id, onChange) {
+  function python() {
+    if (worker) return worker;
+    worker = new Worker(new URL("worker.js", base));
+    worker.onmessage = ({ data }) => {
+      if (data.type === "progress") {
+        progress = data;
+        clients.forEach((client) => client.progress(data));
+      } else if (clients.has(data.id)) clients.get(data.id)[data.type](data);
+      else if (data.type === "error" && data.id == null) clients.forEach((client) => client.error(data));
+    };
+    worker.onerror = (event) => {
+      event.preventDefault();
+      const text = `Python could not start: ${event.message || "the worker failed to load"}`;
+      clients.forEach((client) => client.error({ text }));
+    };
+    return worker;
+  }
+
+  function stopPython() {
+    if (worker) worker.terminate();
+    worker = null;
+    progress = null;
+  }
+
+  // --- values as the controls show them ------------------------------------------------
+  function fmt(value, format) {
+    const m = /^\.(\d+)([fg])$/.exec(format || "");
+    if (format === "d") return String(Math.round(value));
+    if (m && m[2] === "f") return (+value).toFixed(+m[1]).replace(/^-(0\.?0*)$/, "$1");
+    const digits = m ? Math.min(+m[1], 15) : 6;
+    return String(+(+value).toPrecision(digits));
+  }
+  const withUnit = (text, unit) => (unit ? `${text} ${unit}` : text);
+
+  // One control, drawn from its description; `send(name, value)` hands a value to Python.
+  function control(spec, id, send) {
     const row = document.createElement("div");
+    row.className = `live-control live-${spec.kind}`;
+    let input;
     let update = () => {};
-    row.className = "live-control";
     const label = document.createElement("label");
     label.htmlFor = id;
     label.textContent = spec.label;
-    row.append(label);
-    let input;
-    if (spec.kind === "range" || spec.kind === "logrange") {
+    if (spec.kind === "slider" || spec.kind === "log-slider") {
+      const log = spec.kind === "log-slider";
+      const toValue = (x) => (log ? 10 ** x : x);
+      const toPosition = (v) => (log ? Math.log10(v) : v);
       input = document.createElement("input");
       input.type = "range";
-      const log = spec.kind === "logrange";
-      const toValue = (x) => (log ? spec.base ** x : x);
-      const toPosition = (v) => (log ? Math.log(v) / Math.log(spec.base) : v);
-      Object.assign(input, { min: spec.min, max: spec.max, step: spec.step });
-      input.value = toPosition(spec.value);
+      Object.assign(input, { min: toPosition(spec.min), max: toPosition(spec.max), step: spec.step });
       const output = document.createElement("output");
       output.htmlFor = id;
-      const show = () => { output.textContent = fmt(toValue(+input.value), spec.format, spec.integer); };
-      show();
-      input.setAttribute("aria-valuetext", output.textContent);
-      const read = () => toValue(+input.value);
-      input.addEventListener("input", () => {
-        show();
-        input.setAttribute("aria-valuetext", output.textContent);
-        onChange(spec.name, read());
-      });
-      update = (v) => {
-        input.value = toPosition(v);
-        show();
-        input.setAttribute("aria-valuetext", output.textContent);
+      const show = (value) => {
+        output.textContent = fmt(value, spec.format);
+        input.setAttribute("aria-valuetext", withUnit(output.textContent, spec.unit));
       };
-      row.append(input, output);
+      input.addEventListener("input", () => { // a log slider's ends, not 10 ** log10(80)
+        const value = Math.min(spec.max, Math.max(spec.min, toValue(+input.value)));
+        show(value);
+        send(spec.name, value);
+      });
+      update = (value, max) => {
+        if (!log && max !== undefined) input.max = max;
+        input.value = toPosition(value);
+        show(value);
+      };
+      row.append(label, input, output);
     } else if (spec.kind === "number") {
       input = document.createElement("input");
-      input.type = "number";
-      Object.assign(input, { min: spec.min, max: spec.max, step: spec.step, value: spec.value });
-      input.addEventListener("change", () => {
-        const v = Math.min(spec.max, Math.max(spec.min, +input.value));
-        input.value = v;
-        onChange(spec.name, v);
+      input.type = "text"; // the reader's text goes to Python as typed: it says what is wrong
+      input.inputMode = "decimal";
+      input.autocomplete = "off";
+      input.spellcheck = false;
+      input.addEventListener("change", () => send(spec.name, input.value));
+      input.addEventListener("keydown", (event) => { // the arrows step, as in a number box
+        const sign = { ArrowUp: 1, ArrowDown: -1 }[event.key];
+        const value = Number(input.value);
+        if (!sign || input.value.trim() === "" || !Number.isFinite(value)) return;
+        event.preventDefault();
+        const digits = Math.max(0, -Math.floor(Math.log10(spec.step)));
+        input.value = String(+Math.min(spec.max, Math.max(spec.min, value + sign * spec.step)).toFixed(digits));
+        send(spec.name, input.value);
       });
-      update = (v) => { input.value = v; };
-      row.append(input);
-    } else if (spec.kind === "select" || spec.kind === "multiselect") {
-      input = document.createElement("select");
-      input.multiple = spec.kind === "multiselect";
-      if (input.multiple) input.size = Math.min(spec.options.length, 9);
-      spec.options.forEach((text, i) => {
-        const option = new Option(text, String(i), false, spec.value.includes(i));
-        input.append(option);
+      update = (value) => { input.value = fmt(value, spec.format); };
+      row.append(label, input);
+    } else { // choices: a group of checkboxes
+      input = document.createElement("fieldset");
+      const legend = document.createElement("legend");
+      legend.textContent = spec.label;
+      input.append(legend);
+      const boxes = spec.options.map((text, i) => {
+        const box = document.createElement("input");
+        box.type = "checkbox";
+        box.id = `${id}-${i}`;
+        box.value = String(i);
+        const option = document.createElement("label");
+        option.htmlFor = box.id;
+        option.textContent = text;
+        const pair = document.createElement("span");
+        pair.className = "live-choice";
+        pair.append(box, option);
+        input.append(pair);
+        return box;
       });
-      input.addEventListener("change", () => onChange(spec.name,
-        [...input.selectedOptions].map((o) => +o.value)));
-      update = (v) => { [...input.options].forEach((o, i) => { o.selected = v.includes(i); }); };
+      input.addEventListener("change", () => send(spec.name,
+        boxes.filter((box) => box.checked).map((box) => +box.value)));
+      update = (chosen) => boxes.forEach((box, i) => { box.checked = chosen.includes(i); });
       row.append(input);
-    } else {
-      input = document.createElement("input");
-      input.type = "checkbox";
-      input.checked = spec.value;
-      input.addEventListener("change", () => onChange(spec.name, input.checked));
-      update = (v) => { input.checked = v; };
-      row.prepend(input);
     }
     input.id = id;
     input.name = spec.name;
-    if (spec.tooltip) input.title = spec.tooltip;
-    // Python may change this control too (linked controls): follow it, unless in use.
-    row.follow = (v) => { if (document.activeElement !== input) update(v); };
+    row.input = input;
+    row.update = update;
     return row;
   }
 
+  // --- one live figure ---------------------------------------------------------------------
   function start(button) {
     const box = button.closest(".live-figure");
     const statusLine = box.querySelector(".live-status");
     const say = (text) => { statusLine.textContent = text; };
     if (servedAsFile) { say(NEEDS_SERVER); return; }
-    button.disabled = true;
-    const figure = document.getElementById(button.dataset.figureId);
+    const id = button.dataset.figureId;
+    const figure = document.getElementById(id);
     const img = figure.querySelector("img");
-    const staticSrc = img.src;
-    const staticAlt = img.alt;
-    const worker = new Worker(new URL("worker.js", base));
+    const home = { parent: figure.parentNode, next: figure.nextSibling };
+    const still = { src: img.src, alt: img.alt, minWidth: img.style.minWidth };
     const clicked = performance.now();
-    let busy = false;
-    let pending = null;
-    let frames = 0;
-    let rows = new Map(); // control name -> its row
-    let url = null;
+    button.disabled = true;
+
+    // the start: a progress bar with its step, and a way out
+    const bar = document.createElement("div");
+    bar.className = "live-progress";
+    const meter = document.createElement("progress");
+    meter.max = 4;
+    meter.value = 0;
+    meter.setAttribute("aria-label", `Starting Fig. ${button.dataset.liveFigure} live`);
+    const cancel = document.createElement("button");
+    cancel.type = "button";
+    cancel.className = "live-stop";
+    cancel.textContent = "Cancel";
+    bar.append(meter, cancel);
+    statusLine.before(bar);
+
+    const stage = document.createElement("div"); // the figure and its controls, while live
+    stage.className = "live-stage";
+    const panel = document.createElement("div");
+    panel.className = "live-panel";
     const readout = document.createElement("div");
     readout.className = "live-readout";
     readout.setAttribute("aria-live", "polite");
-    const show = (png, html) => {
+    const message = document.createElement("p");
+    message.className = "live-message";
+    message.id = `${id}-live-message`;
+    message.setAttribute("aria-live", "assertive");
+    const form = document.createElement("form");
+    form.className = "live-controls";
+    form.setAttribute("aria-label", `Controls of the live Fig. ${button.dataset.liveFigure}`);
+    form.addEventListener("submit", (event) => event.preventDefault());
+    const stop = document.createElement("button");
+    stop.type = "button";
+    stop.className = "live-stop";
+    stop.textContent = "Stop and show the book's figure";
+    panel.append(message, readout, form, stop);
+
+    const rows = new Map(); // control name -> its row
+    let url = null;
+    let frames = 0;
+    let busy = false;
+    let pending = null; // values not yet sent
+    let since = 0; // when the first of them was given
+    let inFlight = 0; // when the values in flight were given
+    let last = null; // the control of the values in flight
+    const show = (state, drawn) => {
       if (url) URL.revokeObjectURL(url);
-      url = URL.createObjectURL(new Blob([png], { type: "image/png" }));
+      url = URL.createObjectURL(drawn.png);
       img.src = url;
+      img.alt = state.alt;
+      img.style.minWidth = `${Math.ceil(drawn.width * LEGIBLE)}px`;
       frames += 1;
       img.dataset.liveFrame = String(frames);
-      readout.innerHTML = html;
-      const text = readout.textContent.trim();
-      img.alt = text ? `${staticAlt} Live, at the settings below: ${text}` : staticAlt;
+      readout.replaceChildren(...state.readout.map(([label, text]) => {
+        const line = document.createElement("p");
+        if (label) {
+          const b = document.createElement("b");
+          b.textContent = label;
+          line.append(b, ` ${text}`);
+        } else line.textContent = text;
+        return line;
+      }));
+      message.textContent = state.message;
+      rows.forEach((row, name) => {
+        const invalid = Boolean(state.message) && name === last;
+        row.input.toggleAttribute("aria-invalid", invalid);
+        if (invalid) row.input.setAttribute("aria-describedby", message.id);
+        else row.input.removeAttribute("aria-describedby");
+        if (!(pending && name in pending)) row.update(state.values[name], state.max[name]);
+      });
+      window.dispatchEvent(new Event("resize")); // book.js re-checks whether it scrolls
     };
-    const send = () => {
+    const flush = () => {
       if (busy || !pending) return;
       busy = true;
-      worker.postMessage({ type: "set", values: pending });
+      inFlight = since;
+      last = Object.keys(pending).pop();
+      python().postMessage({ type: "set", id, values: pending });
       pending = null;
     };
-    const changed = (name, value) => {
+    const send = (name, value) => {
+      if (!pending) since = performance.now();
       pending = { ...(pending || {}), [name]: value };
-      send();
+      flush();
     };
-    worker.onmessage = ({ data }) => {
-      if (data.type === "status") say(data.text);
-      else if (data.type === "error") {
-        say(`The live figure stopped: ${data.text}`);
-        busy = false;
-      } else if (data.type === "ready") {
-        const form = document.createElement("form");
-        form.className = "live-controls";
-        form.setAttribute("aria-label", `Controls of the live ${button.dataset.liveFigure}`);
-        form.addEventListener("submit", (e) => e.preventDefault());
-        data.controls.forEach((spec, i) => {
-          const row = control(spec, `${button.dataset.figureId}-live-${i}`, changed);
+    const finish = (text) => { // back to the book's figure
+      clients.delete(id);
+      bar.remove();
+      if (stage.isConnected) {
+        home.parent.insertBefore(figure, home.next);
+        stage.remove();
+      }
+      if (url) URL.revokeObjectURL(url);
+      img.src = still.src;
+      img.alt = still.alt;
+      img.style.minWidth = still.minWidth;
+      delete img.dataset.liveFrame;
+      button.hidden = false;
+      button.disabled = false;
+      window.dispatchEvent(new Event("resize"));
+      say(text);
+    };
+
+    cancel.addEventListener("click", () => {
+      const others = [...clients.keys()].some((other) => other !== id);
+      if (others) python().postMessage({ type: "close", id });
+      else stopPython(); // nothing else runs on this page: Python stops loading
+      finish("Cancelled: the book's figure is shown.");
+    });
+    stop.addEventListener("click", () => {
+      python().postMessage({ type: "close", id });
+      finish("");
+      button.focus();
+    });
+
+    clients.set(id, {
+      progress: ({ step, steps, text }) => {
+        meter.max = steps;
+        meter.value = step;
+        const line = `Step ${Math.min(Math.floor(step) + 1, steps)} of ${steps}: ${text}…`;
+        if (statusLine.textContent !== line) say(line);
+      },
+      ready: ({ controls, state, frame, timing }) => {
+        bar.remove();
+        controls.forEach((spec, i) => {
+          const row = control(spec, `${id}-live-${i}`, send);
           rows.set(spec.name, row);
           form.append(row);
         });
-        const reset = document.createElement("button");
-        reset.type = "button";
-        reset.className = "live-stop";
-        reset.textContent = "Stop and show the book's figure";
-        reset.addEventListener("click", () => {
-          worker.terminate();
-          if (url) URL.revokeObjectURL(url);
-          img.src = staticSrc;
-          img.alt = staticAlt;
-          delete img.dataset.liveFrame;
-          form.remove();
-          readout.remove();
-          reset.remove();
-          button.disabled = false;
-          say("");
-        });
-        box.append(readout, form, reset);
-        show(data.png, data.readout);
-        box.dataset.liveReadyMs = String(Math.round(performance.now() - clicked));
-        say(`Live: Python is running in your browser (ready in ${
-          ((performance.now() - clicked) / 1000).toFixed(1)} s). Move a control to re-simulate.`);
-      } else if (data.type === "frame") {
-        show(data.png, data.readout);
-        Object.entries(data.values).forEach(([name, value]) => rows.get(name)?.follow(value));
-        box.dataset.liveLastMs = String(Math.round(data.ms));
+        box.prepend(stage);
+        stage.append(figure, panel);
+        button.hidden = true;
+        show(state, frame);
+        const seconds = (performance.now() - clicked) / 1000;
+        box.dataset.liveReadyMs = String(Math.round(seconds * 1000));
+        box.dataset.liveWarm = timing.warm ? "1" : "0";
+        box.dataset.liveStart = JSON.stringify(timing); // where the start spent its time
+        say(`Live: Python is running in your browser (ready in ${seconds.toFixed(1)} s). ` +
+          "Move a control to re-simulate.");
+      },
+      frame: ({ state, frame, timing }) => {
+        const sent = inFlight;
+        img.addEventListener("load", () => { // a move's time: from the input to its image
+          box.dataset.liveMoveMs = String(Math.round(performance.now() - sent));
+          box.dataset.liveTiming = JSON.stringify(timing);
+        }, { once: true });
+        show(state, frame);
         busy = false;
-        send();
-      }
-    };
-    worker.onerror = (event) => say(`The live figure could not start: ${event.message}`);
-    worker.postMessage({ type: "start", explorer: button.dataset.explorer });
+        flush();
+      },
+      error: ({ text }) => {
+        busy = false;
+        if (!stage.isConnected) finish(`The live figure could not start: ${text}`);
+        else say(`The live figure stopped: ${text}`);
+      },
+    });
+    if (progress) clients.get(id).progress(progress);
+    else say("Starting Python in your browser…");
+    const column = (figure.parentElement || document.body).clientWidth;
+    python().postMessage({ type: "open", id, figure: id, narrow: column < NARROW_PX });
   }
 
   const ready = () => {

@@ -1,72 +1,183 @@
-// The live figures' Python, in a Web Worker so the page stays responsive.
-// Loads Pyodide and the book's packages from the book's own origin (never from anywhere
-// else), builds one rocketlib explorer through host.py, and answers the page's messages:
-//   page -> worker: {type: "start", explorer}  then  {type: "set", values: {name: value}}
-//   worker -> page: {type: "status", text} | {type: "ready", controls, png, readout, timing}
-//                   | {type: "frame", png, readout, values, ms} | {type: "error", text}
+// The live book's Python, in one Web Worker per page: it serves every live part of the page,
+// each a client with an id of its own (today the figures' explorers). It loads Pyodide and
+// the packages the live figures draw with from the book's own origin (never from anywhere
+// else), keeping every file it fetches in the browser's Cache Storage, so that a reload or
+// the next page starts from there; a cached file is checked against the sha256 the official
+// lock gives it before it is used.
+//   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
+//                   | {type: "close", id}
+//   worker -> page: {type: "progress", step, steps, text}   (the start, for every client)
+//                   | {type: "ready", id, controls, state, frame, timing}
+//                   | {type: "frame", id, state, frame, timing} | {type: "error", id, text}
+// A frame is {width, height, png: Blob, render, encode}: the figure drawn by Python and
+// encoded here as PNG (the browser's own encoder), with the milliseconds of each; timing
+// adds the update's (Python) and the worker's whole time for the move.
 "use strict";
 
 const base = new URL("./", self.location.href); // .../_static/live/
+const CACHE_PREFIX = "rocketlib-live-";
+let started = null; // the start, a promise of the host, shared by every client
 let pyodide = null;
-const INSTALL_FONT_CACHE = `
-import importlib.util, os
-folder = importlib.util.find_spec("matplotlib").submodule_search_locations[0]
-with open(os.path.join(folder, "fontlist.json"), "w") as f:
-    f.write(fontlist)
-del fontlist`;
 let host = null;
+const networkFetch = self.fetch.bind(self);
+let cache = null;
 
-const status = (text) => self.postMessage({ type: "status", text });
+const progress = (step, steps, text) => self.postMessage({ type: "progress", step, steps, text });
 
-async function start(explorer) {
-  const t0 = performance.now();
-  const manifest = await (await fetch(new URL("manifest.json", base))).json();
-  status(`Loading Python (Pyodide ${manifest.pyodide})…`);
-  importScripts(new URL("pyodide/pyodide.js", base).href);
-  pyodide = await loadPyodide({ indexURL: new URL("pyodide/", base).href });
-  const t1 = performance.now();
-  status("Loading numpy, scipy and matplotlib…");
-  await pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
-  status("Loading rocketlib…");
-  await pyodide.loadPackage(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href),
-    { messageCallback: () => {} });
-  const t2 = performance.now();
-  status("Starting the explorer…");
-  const hostSource = await (await fetch(new URL("host.py", base))).text();
-  // matplotlib's font cache, built at build time: building it here would take seconds.
-  // (Pyodide's matplotlib reads it from matplotlib/fontlist.json.)
-  if (manifest.fontcache) {
-    pyodide.globals.set("fontlist", await (await fetch(new URL(manifest.fontcache, base))).text());
-    pyodide.runPython(INSTALL_FONT_CACHE);
+async function sha256(response) {
+  const digest = await crypto.subtle.digest("SHA-256", await response.clone().arrayBuffer());
+  return btoa(String.fromCharCode(...new Uint8Array(digest)));
+}
+
+const sums = new Map(); // URL of a package file -> its sha256 (base64), from the lock
+
+// fetch, from Cache Storage first, for the files of this folder; what the network brings is
+// kept. Each package file has the sha256 the official lock gives it (Pyodide passes it as
+// `integrity` where it loads a package by name; `sums` holds those loaded by URL): the
+// browser checks what comes from the network, this checks what comes from the cache.
+async function cachedFetch(resource, options = {}) {
+  const url = new URL(resource instanceof Request ? resource.url : resource, base);
+  if (!cache || !url.href.startsWith(base.href)) return networkFetch(resource, options);
+  const expected = (options.integrity || "").replace(/^sha256-/, "") || sums.get(url.href);
+  const hit = await cache.match(url.href);
+  if (hit) {
+    if (!expected || (await sha256(hit)) === expected) return hit;
+    await cache.delete(url.href);
   }
-  pyodide.runPython('import os; os.environ["MPLBACKEND"] = "Agg"');
-  const module = pyodide.runPython(
-    `import types\nm = types.ModuleType("live_host")\nexec(${JSON.stringify(hostSource)}, m.__dict__)\nm`);
-  host = module.Host(explorer);
-  const t3 = performance.now();
-  const png = host.image().toJs();
-  self.postMessage({
-    type: "ready",
-    controls: JSON.parse(host.describe()),
-    png,
-    readout: host.readout(),
-    timing: { runtime: t1 - t0, packages: t2 - t1, explorer: t3 - t2, total: t3 - t0 },
-  }, [png.buffer]);
+  const response = await networkFetch(url.href,
+    expected ? { ...options, integrity: `sha256-${expected}` } : options);
+  if (response.ok) await cache.put(url.href, response.clone());
+  return response;
 }
 
-function set(values) {
-  const ms = host.set(JSON.stringify(values));
-  const png = host.image().toJs();
-  self.postMessage({ type: "frame", png, readout: host.readout(), values: JSON.parse(host.values()), ms },
-    [png.buffer]);
-}
-
-self.onmessage = async (event) => {
-  const message = event.data;
+async function manifestAndCache() {
+  if (!self.caches) { // Cache Storage is for secure origins (HTTPS, localhost) only
+    return (await networkFetch(new URL("manifest.json", base), { cache: "no-cache" })).json();
+  }
+  let manifest;
   try {
-    if (message.type === "start") await start(message.explorer);
-    else if (message.type === "set") set(message.values);
-  } catch (error) {
-    self.postMessage({ type: "error", text: String(error && error.message || error) });
+    manifest = await (await networkFetch(new URL("manifest.json", base), { cache: "no-cache" })).json();
+  } catch (error) { // offline: the manifest kept with the files of the last start
+    const names = (await caches.keys()).filter((name) => name.startsWith(CACHE_PREFIX));
+    const kept = names.length ? await (await caches.open(names[0])).match(new URL("manifest.json", base).href) : null;
+    if (!kept) throw error;
+    manifest = await kept.json();
   }
+  const name = CACHE_PREFIX + manifest.build;
+  for (const old of await caches.keys()) {
+    if (old.startsWith(CACHE_PREFIX) && old !== name) await caches.delete(old);
+  }
+  cache = await caches.open(name);
+  await cache.put(new URL("manifest.json", base).href, new Response(JSON.stringify(manifest)));
+  return manifest;
+}
+
+async function script(path) { // a classic script, through the cache (importScripts cannot)
+  const blob = await (await cachedFetch(new URL(path, base))).blob();
+  const url = URL.createObjectURL(blob);
+  try { importScripts(url); } finally { URL.revokeObjectURL(url); }
+}
+
+async function start() {
+  const t0 = performance.now();
+  const manifest = await manifestAndCache();
+  self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
+  const steps = 4;
+  progress(0, steps, `Loading Python (Pyodide ${manifest.pyodide})`);
+  const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
+  const later = { // fetched while Python starts
+    bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
+    fontlist: manifest.fontcache && text(manifest.fontcache),
+    host: text("host.py"),
+  };
+  await script("pyodide/pyodide.js");
+  await script("pyodide/pyodide.asm.js");
+  pyodide = await loadPyodide({
+    indexURL: new URL("pyodide/", base).href,
+    ...(manifest.bytecode ? { stdLibURL: new URL(manifest.bytecode.stdlib, base).href } : {}),
+  });
+  const t1 = performance.now();
+  // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
+  // packages it never imports to draw), or else the closure, by name.
+  const load = manifest.bytecode ? manifest.bytecode.load.map(({ file, sha256: hex }) => {
+    const url = new URL(`pyodide/${file}`, base).href;
+    sums.set(url, btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
+    return url;
+  }) : manifest.packages;
+  let loaded = 0;
+  const total = load.length + manifest.wheels.length;
+  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, "Loading numpy and matplotlib"); };
+  self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
+  progress(1, steps, "Loading numpy and matplotlib");
+  await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
+    { messageCallback: () => {} });
+  self.fetch = cachedFetch;
+  const t2 = performance.now();
+  progress(2, steps, "Starting rocketlib");
+  if (manifest.bytecode) { // compiled once at build time, checked against each source's hash
+    pyodide.unpackArchive(await later.bytecode, "zip", { extractDir: "/" });
+  }
+  if (manifest.fontcache) { // matplotlib's font cache, built at build time (seconds here)
+    pyodide.globals.set("fontlist", await later.fontlist);
+    pyodide.runPython(`import importlib.util, os
+with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_locations[0],
+                       "fontlist.json"), "w") as f:
+    f.write(fontlist)
+del fontlist`);
+  }
+  const source = await later.host;
+  const module = pyodide.runPython(
+    `import types\nm = types.ModuleType("live_host")\nexec(${JSON.stringify(source)}, m.__dict__)\nm`);
+  host = module.Host();
+  const t3 = performance.now();
+  progress(3, steps, "Drawing the figure");
+  return { runtime: t1 - t0, packages: t2 - t1, imports: t3 - t2 };
+}
+
+const canvases = new Map(); // "w x h" -> OffscreenCanvas
+
+async function frame(id) {
+  const drawn = host.frame(id);
+  const [width, height, pixels, render] = drawn.toJs();
+  drawn.destroy();
+  const t = performance.now();
+  const key = `${width}x${height}`;
+  if (!canvases.has(key)) canvases.set(key, new OffscreenCanvas(width, height));
+  const canvas = canvases.get(key);
+  const rgba = new Uint8ClampedArray(pixels.buffer, pixels.byteOffset, pixels.byteLength);
+  canvas.getContext("2d").putImageData(new ImageData(rgba, width, height), 0, 0);
+  const png = await canvas.convertToBlob({ type: "image/png" });
+  return { width, height, png, render, encode: performance.now() - t };
+}
+
+async function open({ id, figure, narrow }) {
+  const first = started === null;
+  if (first) started = start();
+  const timing = { ...(await started), warm: !first };
+  const t = performance.now();
+  const opened = JSON.parse(host.open(id, figure, narrow));
+  timing.figure = performance.now() - t;
+  self.postMessage({ type: "ready", id, controls: opened.controls, state: opened.state,
+    frame: await frame(id), timing });
+}
+
+async function set({ id, values }) {
+  const t = performance.now();
+  const { state, ms } = JSON.parse(host.set(id, JSON.stringify(values)));
+  const drawn = await frame(id);
+  self.postMessage({ type: "frame", id, state, frame: drawn,
+    timing: { update: ms, render: drawn.render, encode: drawn.encode, worker: performance.now() - t } });
+}
+
+let queue = Promise.resolve(); // one message at a time, in order
+self.onmessage = ({ data }) => {
+  queue = queue.then(async () => {
+    try {
+      if (data.type === "open") await open(data);
+      else if (data.type === "set") await set(data);
+      else if (data.type === "close" && host) host.close(data.id);
+    } catch (error) {
+      self.postMessage({ type: "error", id: data.id, text: String((error && error.message) || error) });
+    }
+  });
 };
