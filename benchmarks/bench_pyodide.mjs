@@ -36,10 +36,14 @@ async function measure(which) {
   });
   times.runtime = performance.now() - t;
   t = performance.now();
+  const entries = which === "new" && manifest.bytecode ? manifest.bytecode.load : [];
+  const libraries = entries.filter((p) => p.library).map((p) => p.library); // by name, first
   const packages = which === "old" ? oldManifest.packages : manifest.bytecode
-    ? manifest.bytecode.load.map(({ file }) => path.join(runtime, "pyodide", file)) : manifest.packages;
+    ? entries.filter((p) => !p.library).map(({ file }) => path.join(runtime, "pyodide", file))
+    : manifest.packages;
   const wheels = which === "new" ? manifest.wheels.map((w) => path.join(runtime, "wheels", w))
     : oldManifest.wheels.map((w) => path.join(old, "wheels", w));
+  if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
   await pyodide.loadPackage(packages, { messageCallback: () => {} });
   await pyodide.loadPackage(wheels, { messageCallback: () => {} });
   times.packages = performance.now() - t;

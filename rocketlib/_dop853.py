@@ -6,8 +6,9 @@ and 3, and a dense output of order 7 that takes three more stages (E. Hairer,
 S. P. Norsett, G. Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., Sec.
 II.10). The values are those of Hairer's Fortran code ``dop853.f``, as scipy's
 ``solve_ivp(method="DOP853")`` uses them too (tests/test_trajectory.py compares the two
-tables number for number). They are written out here so that a flight needs no scipy:
-the live book runs the gravity turn in the reader's browser without it.
+tables number for number). They are written out here so that a flight does not import
+``scipy.integrate``, one of the slowest imports of the live book's start in the reader's
+browser.
 
 Only the non-zero entries are listed; the arrays are built below.
 """

@@ -40,7 +40,6 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.constants import G0, R_EARTH
-from rocketlib.integrators import bracketed_root
 from rocketlib.orbits import (
     MIN_PERIGEE_ALTITUDE,
     MU_MODEL,
@@ -505,7 +504,9 @@ def _aim(angle, target, where):
                     f"every pitchover angle below {high:.9f} deg falls back before it, and "
                     f"that one gives {miss_high + target:.4f} deg"
                 )
-    return bracketed_root(miss, low, high, xtol=1e-12, rtol=1e-12)
+    from scipy.optimize import brentq  # on use, not with the module
+
+    return brentq(miss, low, high, xtol=1e-12, rtol=1e-12)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -710,8 +711,11 @@ launch_latitude_deg
         for i, k in enumerate(plan.burn_phase):
             t0, t1 = plan.phases[k].t_start, flight.phase_ends[k][0]
             if above(t1) >= 0:
-                t_cut = t0 if above(t0) >= 0 else bracketed_root(
-                    above, t0, t1, xtol=1e-9, rtol=1e-14)
+                if above(t0) >= 0:
+                    return i, t0, state(t0)
+                from scipy.optimize import brentq  # on use, not with the module
+
+                t_cut = brentq(above, t0, t1, xtol=1e-9, rtol=1e-14)
                 return i, t_cut, state(t_cut)
         return None, flight.phase_ends[-1][0], flight.phase_ends[-1][1]
 

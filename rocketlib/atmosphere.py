@@ -5,11 +5,10 @@ Two models, as in Example 13.3:
 * density for drag comes from the exponential model of Eq. (h),
   rho = rho0 exp(-h / h0) with rho0 = 1.225 kg/m^3 and h0 = 7.5 km;
 * the speed of sound for the Mach number comes from the standard atmosphere
-  (the chapter's program used MATLAB's ``atmosisa``): the ICAO standard
-  atmosphere (1993, Doc 7488/3), layer by layer from its table of base altitudes,
-  temperatures, lapse rates and pressures, from -5.004 km to 81.02 km (the values
-  of the ``ambiance`` package, which tests/test_atmosphere.py compares). Above
-  81.02 km the air is so thin that Mach number no longer matters for the
+  (the chapter's program used MATLAB's ``atmosisa``). We use the ``ambiance``
+  package (ICAO standard atmosphere 1993), valid from -5.004 km to 81.02 km,
+  imported on first use (it imports scipy, which ``import rocketlib`` need not).
+  Above 81.02 km the air is so thin that Mach number no longer matters for the
   trajectory; we hold the speed of sound at its 81.02 km value there (and at
   its -5.004 km value below that), so a Mach number is always defined.
 
@@ -27,42 +26,10 @@ from rocketlib._validation import real_values, require_positive
 from rocketlib.constants import RHO0, SCALE_HEIGHT
 
 ISA_MIN_ALTITUDE = -5004.0
-"""Lowest geometric altitude of the standard atmosphere [m] (-5 km geopotential)."""
+"""Lowest geometric altitude of the ambiance standard atmosphere [m]."""
 
 ISA_MAX_ALTITUDE = 81020.0
-"""Highest geometric altitude of the standard atmosphere [m] (80 km geopotential)."""
-
-# ICAO 1993, Table D: geopotential base altitude H_b [m], temperature T_b [K] and lapse rate
-# beta [K/m] of each layer, and its base pressure p_b [Pa]; each layer reaches up to the next
-# one's base, the last to 80 km.
-_LAYERS = np.array([
-    (-5.0e3, 320.65, -6.5e-3, 1.77687e5),
-    (0.0, 288.15, -6.5e-3, 1.01325e5),
-    (11.0e3, 216.65, 0.0, 2.26320e4),
-    (20.0e3, 216.65, 1.0e-3, 5.47487e3),
-    (32.0e3, 228.65, 2.8e-3, 8.68014e2),
-    (47.0e3, 270.65, 0.0, 1.10906e2),
-    (51.0e3, 270.65, -2.8e-3, 6.69384e1),
-    (71.0e3, 214.65, -2.0e-3, 3.95639e0),
-])
-_ISA_G0 = 9.80665  # standard gravity of the ICAO atmosphere [m/s^2] (the chapter's is 9.81)
-_ISA_R = 287.05287  # specific gas constant of air [J/(kg K)]
-_ISA_KAPPA = 1.4  # ratio of specific heats
-_ISA_RADIUS = 6_356_766.0  # the earth's radius of the geopotential altitude [m]
-
-
-def _isa_layers(h):
-    """Geopotential altitude H and (H_b, T_b, beta, p_b) of its layer, for geometric ``h``."""
-    geopotential = _ISA_RADIUS * h / (_ISA_RADIUS + h)
-    k = np.clip(np.searchsorted(_LAYERS[:, 0], geopotential, side="right") - 1,
-                0, len(_LAYERS) - 1)
-    return geopotential, np.moveaxis(_LAYERS[k], -1, 0)
-
-
-def _isa_temperature(h):
-    """Temperature [K] of the standard atmosphere at geometric altitudes ``h`` (in range)."""
-    geopotential, (base, temperature, lapse, _) = _isa_layers(h)
-    return temperature + lapse * (geopotential - base)
+"""Highest geometric altitude of the ambiance standard atmosphere [m]."""
 
 
 def _finite_array(name, values):
@@ -119,12 +86,13 @@ def speed_of_sound(altitude, *, geopotential=False):
     float or numpy.ndarray
         Speed of sound a [m/s], shaped like ``altitude``.
     """
+    import ambiance  # here, not at the top: it imports scipy.optimize
+
     h = _finite_array("altitude", altitude)
-    if geopotential:  # the geometric altitude of that geopotential one
-        h = np.clip(h, -5000.0, 80000.0)
-        h = _ISA_RADIUS * h / (_ISA_RADIUS - h)
+    if geopotential:
+        h = np.reshape(ambiance.Atmosphere.geop2geom_height(np.clip(h, -5000.0, 80000.0)), h.shape)
     h = np.clip(h, ISA_MIN_ALTITUDE, ISA_MAX_ALTITUDE)
-    a = np.sqrt(_ISA_KAPPA * _ISA_R * _isa_temperature(h))
+    a = ambiance.Atmosphere(np.atleast_1d(h).ravel()).speed_of_sound.reshape(h.shape)
     return float(a) if a.ndim == 0 else a
 
 
@@ -143,15 +111,10 @@ def pressure(altitude):
     float or numpy.ndarray
         Pressure p_a [Pa], shaped like ``altitude``.
     """
+    import ambiance  # here, not at the top: it imports scipy.optimize
+
     h = np.clip(_finite_array("altitude", altitude), ISA_MIN_ALTITUDE, ISA_MAX_ALTITUDE)
-    geopotential, (base, temperature, lapse, base_pressure) = _isa_layers(h)
-    rise = geopotential - base
-    with np.errstate(divide="ignore"):  # the isothermal layers take the other branch
-        p = np.where(
-            lapse == 0.0,
-            base_pressure * np.exp(-_ISA_G0 / (_ISA_R * temperature) * rise),
-            base_pressure * (1 + lapse / temperature * rise) ** (1 / lapse * (-_ISA_G0 / _ISA_R)),
-        )
+    p = ambiance.Atmosphere(np.atleast_1d(h).ravel()).pressure.reshape(h.shape)
     return float(p) if p.ndim == 0 else p
 
 

@@ -15,8 +15,8 @@ including two habits of it:
 :func:`dop853` is the converged integrator of :func:`rocketlib.simulate_gravity_turn`
 (its default ``integrator="adaptive"``) and :func:`rocketlib.simulate_ascent`: Dormand
 and Prince's eighth-order method with its dense output and terminal events, located by
-:func:`bracketed_root`. Neither needs scipy (the coefficients are in
-:mod:`rocketlib._dop853`), so the gravity turn runs in the live book without it.
+scipy's ``brentq`` (imported when an event fires, not with this module). Its coefficients
+are Hairer's, written out in :mod:`rocketlib._dop853`.
 """
 
 from __future__ import annotations
@@ -146,81 +146,6 @@ _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
 # (stage, c_s, row s of A up to the diagonal) for the stages after the first
 _DOP_STAGES = tuple((s, _DOP_C[s], _DOP_A[s, :s].copy()) for s in range(1, _N_STAGES))
 _DOP_B12 = _dop853.B.copy()
-
-
-def bracketed_root(f, a, b, *, xtol, rtol):
-    """A zero of ``f`` between ``a`` and ``b``, where ``f`` changes sign: Brent's method.
-
-    Inverse quadratic interpolation or secant steps where they make progress, bisection
-    where they do not (R. P. Brent, *Algorithms for Minimization without Derivatives*,
-    1973, ch. 4), so the bracket always shrinks and the search always ends. The same
-    method as scipy's ``brentq``: every root of rocketlib is found with it, so that the
-    physics needs no scipy (the live book runs it in the reader's browser).
-
-    Parameters
-    ----------
-    f : callable
-        ``f(x) -> float``, continuous on [a, b].
-    a, b : float
-        The ends of the bracket; ``f(a)`` and ``f(b)`` must not have the same sign.
-    xtol, rtol : float
-        The zero is found to within ``xtol + rtol * |x|``.
-
-    Returns
-    -------
-    float
-        A point within that tolerance of a zero of ``f``.
-
-    Raises
-    ------
-    ValueError
-        Where ``f(a)`` and ``f(b)`` have the same sign.
-
-    Examples
-    --------
-    >>> round(bracketed_root(lambda x: x * x - 2.0, 0.0, 2.0, xtol=1e-12, rtol=1e-15), 12)
-    1.414213562373
-    """
-    fa, fb = f(a), f(b)
-    if fa == 0:
-        return a
-    if fb == 0:
-        return b
-    if (fa > 0) == (fb > 0):
-        raise ValueError(f"f({a}) and f({b}) have the same sign: no bracketed zero")
-    c, fc = a, fa  # b is the best point so far, c the other end of the bracket, a the last b
-    step = previous = b - a
-    while True:
-        if (fb > 0) == (fc > 0):  # the zero lies between a and b: c takes a's place
-            c, fc = a, fa
-            step = previous = b - a
-        if abs(fc) < abs(fb):
-            a, b, c = b, c, b
-            fa, fb, fc = fb, fc, fb
-        tol = 0.5 * (xtol + rtol * abs(b))
-        half = 0.5 * (c - b)
-        if abs(half) <= tol or fb == 0:
-            return b
-        if abs(previous) >= tol and abs(fa) > abs(fb):
-            s = fb / fa
-            if a == c:  # secant
-                p, q = 2 * half * s, 1 - s
-            else:  # inverse quadratic through a, b and c
-                q, r = fa / fc, fb / fc
-                p = s * (2 * half * q * (q - r) - (b - a) * (r - 1))
-                q = (q - 1) * (r - 1) * (s - 1)
-            if p > 0:
-                q = -q
-            p = abs(p)
-            if 2 * p < min(3 * half * q - abs(tol * q), abs(previous * q)):
-                previous, step = step, p / q
-            else:
-                step = previous = half
-        else:
-            step = previous = half
-        a, fa = b, fb
-        b += step if abs(step) > tol else math.copysign(tol, half)
-        fb = f(b)
 
 
 class DenseSolution:
@@ -410,6 +335,8 @@ def dop853(rates, t_span, y0, *, rtol, atol, first_step=None, events=()):
             fired = [i for i, ((_, d), a, b) in enumerate(zip(events, g_old, g_new, strict=True))
                      if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b)]
             if fired:
+                from scipy.optimize import brentq  # on use, not with the module
+
                 sol.nfev += nfev
                 t_old = sol._steps[-1][0]
                 hits = []
@@ -419,7 +346,7 @@ def dop853(rates, t_span, y0, *, rtol, atol, first_step=None, events=()):
                     def along(s, g=g):
                         return g(s, sol(s).tolist())
 
-                    hits.append((bracketed_root(along, t_old, t, xtol=4 * _EPS, rtol=4 * _EPS), i))
+                    hits.append((brentq(along, t_old, t, xtol=4 * _EPS, rtol=4 * _EPS), i))
                 t_event, i_event = min(hits)
                 y_event = sol(t_event)
                 sol.t_end, sol.y_end, sol.event = t_event, y_event, i_event

@@ -43,11 +43,8 @@ from rocketlib._validation import (
     scalar_or_array,
 )
 from rocketlib.constants import G0
-from rocketlib.integrators import bracketed_root
 from rocketlib.staging import checked_coasts, checked_stages
 from rocketlib.thrust import exhaust_velocity
-
-_RTOL = 4 * np.finfo(float).eps  # relative tolerance of the roots: a few units in the last place
 
 
 def delta_v(isp, *, m0, mf):
@@ -212,12 +209,14 @@ def _burn_turning_points(m_i, m_f, mdot, c, v_i):
     def speed(s):
         return _burn_speed(s, m_i, mdot, c, v_i)
 
+    from scipy.optimize import brentq  # on use, not with the module
+
     v_min, v_end = speed(s_min), speed(tau)
     points = []
     if v_min < 0 < v_i:
-        points.append((bracketed_root(speed, 0.0, s_min, xtol=1e-12, rtol=_RTOL), False))
+        points.append((brentq(speed, 0.0, s_min, xtol=1e-12), False))
     if v_min < 0 < v_end:
-        points.append((bracketed_root(speed, s_min, tau, xtol=1e-12, rtol=_RTOL), True))
+        points.append((brentq(speed, s_min, tau, xtol=1e-12), True))
     return points
 
 

@@ -67,12 +67,11 @@ from rocketlib._validation import (
     scalar_or_array,
 )
 from rocketlib.constants import G0
-from rocketlib.integrators import bracketed_root
 from rocketlib.tables import table
 from rocketlib.thrust import exhaust_velocity
 
 _LOG_MAX_FLOAT = math.log(np.finfo(float).max)
-_RTOL = 4 * np.finfo(float).eps  # relative tolerance of the roots: a few units in the last place
+_RTOL = 4 * np.finfo(float).eps  # the tightest relative tolerance brentq accepts
 
 __all__ = [
     "BurnoutSpeedRange",
@@ -762,7 +761,9 @@ def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     eta_high = max(2 * float(np.max(thresholds)), 4 * isp.size / margin)
     while excess_speed(eta_high) <= 0:
         eta_high *= 2
-    eta = bracketed_root(excess_speed, eta_low, eta_high, xtol=1e-15 * eta_low, rtol=_RTOL)
+    from scipy.optimize import brentq  # on use, not with the module
+
+    eta = brentq(excess_speed, eta_low, eta_high, xtol=1e-15 * eta_low, rtol=_RTOL)
 
     x = 1 / (c * eta)  # = 1 - eps_i n_i for a stage in use, in (0, 1 - eps_i)
     # Eq. (13.88): m_i = (n_i - 1)/(1 - n_i eps_i) * (mass above stage i). The initial mass of
@@ -1020,5 +1021,6 @@ def payload_for_delta_v(delta_v, stages):
         )
     # dv(m) < sum_i c_i m_p)_i / m for payload m, so dv(high) < dv once high exceeds that bound.
     high = sum(exhaust_velocity(s.isp) * s.propellant_mass for s in stages) / dv
-    return bracketed_root(lambda m: _staged_delta_v(stages, m) - dv, 0.0, high, xtol=1e-9,
-                          rtol=_RTOL)
+    from scipy.optimize import brentq  # on use, not with the module
+
+    return brentq(lambda m: _staged_delta_v(stages, m) - dv, 0.0, high, xtol=1e-9, rtol=_RTOL)

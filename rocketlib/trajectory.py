@@ -54,7 +54,7 @@ from rocketlib._validation import (
     require_real,
 )
 from rocketlib.constants import ATM, G0, R_EARTH
-from rocketlib.integrators import bracketed_root, rkf45
+from rocketlib.integrators import rkf45
 
 _DEG = math.pi / 180
 
@@ -490,5 +490,6 @@ def pitchover_angle_for(burnout_gamma_deg, **vehicle):
             f"deg this vehicle burns out at flight-path angles from {lo_text} to "
             f"{gamma_high:.4f} deg"
         )
-    return bracketed_root(lambda g0: burnout_gamma(g0) - target, low, high, xtol=1e-12,
-                          rtol=1e-12)
+    from scipy.optimize import brentq  # on use, not with the module
+
+    return brentq(lambda g0: burnout_gamma(g0) - target, low, high, xtol=1e-12, rtol=1e-12)

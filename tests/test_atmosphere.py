@@ -42,20 +42,3 @@ def test_geopotential_reading_matches_atmosisa():
 def test_non_finite_altitude_rejected(function):
     with pytest.raises(ValueError, match="altitude must be finite"):
         function(math.nan)
-
-
-def test_standard_atmosphere_is_the_icao_one_of_ambiance():
-    # rocketlib computes the ICAO 1993 atmosphere itself (no scipy, for the live book);
-    # the ambiance package is the independent reference, from -5.004 to 81.02 km and at
-    # every layer's base
-    ambiance = pytest.importorskip("ambiance")
-    bases = [0.0, 11e3, 20e3, 32e3, 47e3, 51e3, 71e3]
-    h = np.concatenate([np.linspace(-5004.0, 81020.0, 4001), bases,
-                        ambiance.Atmosphere.geop2geom_height(np.array(bases))])
-    reference = ambiance.Atmosphere(h)
-    assert speed_of_sound(h) == pytest.approx(reference.speed_of_sound, rel=1e-13)
-    assert pressure(h) == pytest.approx(reference.pressure, rel=1e-12)
-    geopotential = np.linspace(-5000.0, 80000.0, 401)
-    assert speed_of_sound(geopotential, geopotential=True) == pytest.approx(
-        ambiance.Atmosphere(ambiance.Atmosphere.geop2geom_height(geopotential)).speed_of_sound,
-        rel=1e-13)

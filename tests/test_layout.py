@@ -179,19 +179,18 @@ def test_three_or_more_inputs_are_keyword_only_after_the_first():
                 f"{name}{inspect.signature(obj)}")
 
 
-def test_scipy_is_imported_only_where_it_is_used():
-    # The physics runs without scipy (the live book's figures load none), its roots found by
-    # rocketlib.integrators.bracketed_root; rocketlib.lagrange's minimiser imports it on use,
-    # and the exercises' catalogue (loaded on first use of rocketlib.exercises) at its top.
+def test_scipy_and_ambiance_are_imported_on_use_only():
+    # `import rocketlib` stays light (the live book imports it in the reader's browser): no
+    # module imports scipy, or ambiance (which imports scipy.optimize), at its top. They are
+    # imported inside the functions that use them (the roots by scipy's brentq, the standard
+    # atmosphere by ambiance, rocketlib.lagrange's minimiser); only the exercises' catalogue,
+    # loaded on first use of rocketlib.exercises, imports scipy at its top.
     top_level = {}
     for name, path in MODULES.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in tree.body:
             if isinstance(node, ast.Import | ast.ImportFrom):
                 module = node.module if isinstance(node, ast.ImportFrom) else node.names[0].name
-                if (module or "").split(".")[0] == "scipy":
+                if (module or "").split(".")[0] in ("scipy", "ambiance"):
                     top_level.setdefault(name, []).append(module)
     assert set(top_level) <= {"exercises.catalogue"}, top_level
-    inside = {name for name, path in MODULES.items()
-              if any(m.split(".")[0] == "scipy" for m in imports(path))}
-    assert inside - {"exercises.catalogue"} == {"lagrange"}

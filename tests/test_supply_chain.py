@@ -269,7 +269,7 @@ def test_the_notices_name_the_licence_of_every_shipped_component(tmp_path):
         (tmp_path / "pyodide" / name).symlink_to(CACHE / "core" / name)
     for name in shipped:
         (tmp_path / "pyodide" / name).symlink_to(CACHE / "packages" / name)
-    wheels = [w for w, _ in runtime.PINS["lite"]["wheels"]]
+    wheels = [w for section in ("book", "lite") for w, _ in runtime.PINS[section]["wheels"]]
     for name in wheels:
         (tmp_path / "wheels" / name).symlink_to(CACHE / "wheels" / name)
     text = notices.write_notices(tmp_path).read_text()

@@ -301,26 +301,3 @@ def test_dop853_tableau_is_hairers_as_scipy_has_it():
     # each row of the matrix to its node
     assert math.fsum(_dop853.B) == pytest.approx(1.0, abs=1e-15)
     assert _dop853.A.sum(axis=1) == pytest.approx(_dop853.C, abs=1e-14)
-
-
-@pytest.mark.parametrize(("f", "a", "b", "zero"), [
-    (lambda x: x**3 - 2 * x - 5, 2.0, 3.0, 2.0945514815423265),  # Wallis's cubic
-    (lambda x: math.cos(x) - x, 0.0, 1.0, 0.7390851332151607),  # the fixed point of cos
-    (lambda x: math.exp(x) - 1e6, 0.0, 20.0, 6 * math.log(10)),
-    (lambda x: (x - 0.3) ** 3, 0.0, 1.0, 0.3),  # a triple zero: interpolation crawls there
-    (lambda x: -1.0 if x < 0.7 else 1.0, 0.0, 1.0, 0.7),  # a jump: only bisection finds it
-])
-def test_bracketed_root_finds_known_zeros(f, a, b, zero):
-    from rocketlib.integrators import bracketed_root
-
-    xtol, rtol = 1e-12, 4 * np.finfo(float).eps
-    assert bracketed_root(f, a, b, xtol=xtol, rtol=rtol) == pytest.approx(
-        zero, abs=xtol + rtol * abs(zero))
-
-
-def test_bracketed_root_needs_a_sign_change():
-    from rocketlib.integrators import bracketed_root
-
-    with pytest.raises(ValueError, match="same sign"):
-        bracketed_root(lambda x: x * x + 1, -1.0, 1.0, xtol=1e-9, rtol=1e-12)
-    assert bracketed_root(lambda x: x, 0.0, 1.0, xtol=1e-9, rtol=1e-12) == 0.0

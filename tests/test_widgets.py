@@ -142,16 +142,19 @@ def test_controls_are_plain_data_in_their_own_units():
 
 
 @pytest.mark.skipif(sys.platform == "emscripten", reason="no subprocesses under Pyodide")
-def test_the_live_path_imports_no_widget_toolkit_no_scipy_no_pyplot():
+def test_the_live_path_imports_no_widget_toolkit_no_pyplot():
     # What the live book runs in the reader's browser: the registry, an explorer, a frame.
+    # Importing them loads neither scipy nor ambiance; a flight does, on use (its roots by
+    # scipy's brentq, its Mach numbers by ambiance's standard atmosphere).
     code = ("import sys\n"
             "from rocketlib.widgets import EXPLORERS\n"
+            "assert 'scipy' not in sys.modules and 'ambiance' not in sys.modules\n"
             "for live in EXPLORERS.values():\n"
             "    live.explorer(narrow=True).rgba()\n"
             "print(sorted({m.split('.')[0] for m in sys.modules}))\n")
     loaded = json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True,
                                        text=True, check=True).stdout.replace("'", '"'))
-    for heavy in ("ipywidgets", "IPython", "scipy", "ambiance", "traitlets"):
+    for heavy in ("ipywidgets", "IPython", "traitlets"):
         assert heavy not in loaded
     done = subprocess.run([sys.executable, "-c", code.replace(
         "print(sorted({m.split('.')[0] for m in sys.modules}))",

@@ -19,7 +19,8 @@ const pyodide = await loadPyodide({ indexURL: path.join(runtime, "pyodide") + "/
 // rocketlib itself comes from the working tree (mounted below), not from its wheel.
 await pyodide.loadPackage(manifest.packages.concat(manifest.lite_packages),
   { messageCallback: () => {} });
-const wheels = manifest.lite_wheels.concat(manifest.test_wheels);
+const wheels = manifest.wheels.filter((w) => !w.startsWith("rocketlib-"))
+  .concat(manifest.lite_wheels, manifest.test_wheels);
 await pyodide.loadPackage(wheels.map((w) => path.join(runtime, "wheels", w)), { messageCallback: () => {} });
 pyodide.FS.mkdirTree("/repo");
 pyodide.FS.mount(pyodide.FS.filesystems.NODEFS, { root: repo }, "/repo");

@@ -10,7 +10,8 @@
 //   OUT_DIR/live-bytecode.zip  a .pyc in __pycache__/ for each module of the packages and
 //                              of rocketlib that was imported
 //   OUT_DIR/live-packages.json the packages (keys of pyodide-lock.json) of which a module
-//                              was imported: what a live figure needs to load (matplotlib's
+//                              was imported, and the shared libraries they link to (OpenBLAS,
+//                              under scipy): what a live figure needs to load (matplotlib's
 //                              closure also holds fonttools and pytz, which it never imports
 //                              to draw a PNG)
 // Each .pyc is hash-based and checked: Python takes it only for the very source it was
@@ -86,8 +87,13 @@ with zipfile.ZipFile(site, "w", zipfile.ZIP_DEFLATED) as target:
                 target.writestr(entry(importlib.util.cache_from_source(f)[1:], EPOCH),
                                 pyc(source.read(), f))
 packages = json.loads(lock)["packages"]
-used = sorted(key for key in closure
-              if any(name in sys.modules for name in packages[key]["imports"]))
+used = {key for key in closure if any(name in sys.modules for name in packages[key]["imports"])}
+libraries = used
+while libraries:  # a shared library has no module to import: it comes with what links to it
+    libraries = {dep for key in libraries for dep in packages[key]["depends"]
+                 if packages[dep]["package_type"] == "shared_library"} - used
+    used |= libraries
+used = sorted(used)
 [stdlib.getvalue(), site.getvalue(), json.dumps(used)]
 `).toJs();
 fs.mkdirSync(out, { recursive: true });

@@ -1,6 +1,6 @@
 // The live book's Python, in one Web Worker per page: it serves every live part of the page,
 // each a client with an id of its own (today the figures' explorers). It loads Pyodide and
-// the packages the live figures draw with from the book's own origin (never from anywhere
+// the packages the live figures need from the book's own origin (never from anywhere
 // else), keeping every file it fetches in the browser's Cache Storage, so that a reload or
 // the next page starts from there; a cached file is checked against the sha256 the official
 // lock gives it before it is used.
@@ -98,17 +98,22 @@ async function start() {
   });
   const t1 = performance.now();
   // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
-  // packages it never imports to draw), or else the closure, by name.
-  const load = manifest.bytecode ? manifest.bytecode.load.map(({ file, sha256: hex }) => {
+  // packages it never imports to draw), or else the closure, by name. A shared library
+  // (OpenBLAS, under scipy) loads by name only, and first: the packages loaded by URL do not
+  // wait for what they link to.
+  const entries = manifest.bytecode ? manifest.bytecode.load : [];
+  const libraries = entries.filter((p) => p.library).map((p) => p.library);
+  const load = manifest.bytecode ? entries.filter((p) => !p.library).map(({ file, sha256: hex }) => {
     const url = new URL(`pyodide/${file}`, base).href;
     sums.set(url, btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
     return url;
   }) : manifest.packages;
   let loaded = 0;
-  const total = load.length + manifest.wheels.length;
-  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, "Loading numpy and matplotlib"); };
+  const total = libraries.length + load.length + manifest.wheels.length;
+  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, "Loading numpy, scipy and matplotlib"); };
   self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
-  progress(1, steps, "Loading numpy and matplotlib");
+  progress(1, steps, "Loading numpy, scipy and matplotlib");
+  if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
   await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
     { messageCallback: () => {} });
   self.fetch = cachedFetch;
