@@ -17,6 +17,10 @@ LOCK := requirements.lock
 # of their tree pinned with its integrity hash, installed by the $(NPM_STAMP) rule below.
 NPM_CACHE := .cache/npm
 NPM_STAMP := $(NPM_CACHE)/.installed-stamp
+# pytest-xdist workers for the suites of `make test` and `make test-pages`: the machines that
+# run them have two cores (JOBS=1 for one worker, JOBS=0 for none: a plain pytest run).
+JOBS ?= 2
+XDIST := -n $(JOBS)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
@@ -76,23 +80,24 @@ live-runtime: $(STAMP)
 	-$(BIN)/python book/_ext/live/runtime.py fetch
 
 unit: $(STAMP) live-runtime
-	$(BIN)/python -m pytest tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
+	$(BIN)/python -m pytest $(XDIST) tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
 	$(BIN)/python -m pytest --doctest-modules rocketlib -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
-# (image outputs are not compared: figures are cell outputs, never glued).
+# (image outputs are not compared: figures are cell outputs, never glued). --dist loadscope:
+# each notebook's cells run in order in one worker, one kernel.
 nbval: $(STAMP)
 ifeq ($(strip $(NOTEBOOKS)),)
 	@echo "nbval: no notebooks in book/ yet, nothing to validate"
 else
-	$(BIN)/python -m pytest --nbval --nbval-current-env \
+	$(BIN)/python -m pytest $(XDIST) --dist loadscope --nbval --nbval-current-env \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg $(NOTEBOOKS)
 endif
 
 check-book: book
 
 check-student: book book-student
-	$(BIN)/python -m pytest tests/book
+	$(BIN)/python -m pytest $(XDIST) tests/book
 
 browser: book $(NPM_STAMP)
 ifeq ($(wildcard $(CHROMIUM)),)
@@ -100,7 +105,7 @@ ifeq ($(wildcard $(CHROMIUM)),)
 else ifeq ($(wildcard $(CHROMEDRIVER)),)
 	@echo "SKIPPED the browser test: $(CHROMEDRIVER) is not installed (apt-get install chromium-driver)"
 else
-	$(BIN)/python -m pytest tests/browser
+	$(BIN)/python -m pytest $(XDIST) tests/browser
 endif
 
 # The reader notebooks (glued numbers as values, no raw MyST) that `make book` writes.
@@ -146,7 +151,7 @@ test-live: book unit-pyodide
 # Every page again: in the dark colour theme (axe-core and screenshots; `make test` checks the
 # light one) and at phone size (390 x 844). `.ci/run` runs it.
 test-pages: book $(NPM_STAMP)
-	BOOK_THEMES=dark BOOK_PHONE=1 $(BIN)/python -m pytest tests/browser/test_browser.py \
+	BOOK_THEMES=dark BOOK_PHONE=1 $(BIN)/python -m pytest $(XDIST) tests/browser/test_browser.py \
 		-k "test_page or test_phone_layout"
 
 # The same answers on other CPUs: the unit tests and strict nbval again, once with numpy's SIMD

@@ -4,8 +4,9 @@ The download buttons of the HTML, JupyterLite and `make lab` serve the reader no
 `make book` writes to _build/notebooks/ (every cell but those the build removes); the student
 edition's, without any solution, are in _build/student/notebooks/. Each is run here as a
 student runs it, top to bottom (Run All), in CPython with this environment's kernel
-(rocketlib installed), in a temporary folder outside the repository, two at a time. A
-student notebook whose code cells are those of its reader notebook is run once for both.
+(rocketlib installed), in a temporary folder outside the repository. Each notebook is a test
+of its own, and `make check-student` runs two at a time (pytest-xdist). A student notebook
+whose code cells are those of its reader notebook is run once for both.
 
 Run by `make test` (`make check-student`) after `make book` and `make book-student`.
 """
@@ -17,7 +18,6 @@ import shutil
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -29,7 +29,6 @@ EDITIONS = {"reader": READER, "student": STUDENT}
 NOTEBOOKS = [(edition, path) for edition, folder in EDITIONS.items()
              for path in sorted(folder.glob("*.ipynb"))]
 TIMEOUT = 600  # s, per cell
-WORKERS = 2  # the machines that run this have two cores
 
 
 def _code(path):
@@ -50,36 +49,31 @@ def _run(path, folder):
     return time.perf_counter() - started, error
 
 
-@pytest.fixture(scope="module")
-def runs(tmp_path_factory):
-    """(edition, name) -> (seconds, error), each distinct notebook run once."""
-    if not NOTEBOOKS:
-        pytest.fail(f"no reader notebooks in {READER} or {STUDENT}: run `make book book-student`")
-    distinct, same_as = {}, {}
-    for edition, path in NOTEBOOKS:
-        key = tuple(_code(path))
-        if key in distinct:
-            same_as[(edition, path.name)] = distinct[key][0]
-        else:
-            distinct[key] = ((edition, path.name), path)
-    started = time.perf_counter()
-    with ThreadPoolExecutor(WORKERS) as pool:
-        futures = {ident: pool.submit(_run, path, tmp_path_factory.mktemp(ident[0]))
-                   for ident, path in distinct.values()}
-        results = {ident: future.result() for ident, future in futures.items()}
-    results |= {ident: results[first] for ident, first in same_as.items()}
-    print(f"\n{len(distinct)} distinct notebooks of {len(NOTEBOOKS)} run in "
-          f"{time.perf_counter() - started:.0f} s with {WORKERS} workers: "
-          + ", ".join(f"{edition}/{name} {s:.0f} s" for (edition, name), (s, _) in
-                      sorted(results.items()) if (edition, name) not in same_as))
-    return results
+def _distinct(notebooks):
+    """The notebooks to run: a student notebook whose code is its reader notebook's runs once."""
+    first = {}
+    for edition, path in notebooks:
+        first.setdefault(tuple(_code(path)), (edition, path))
+    return sorted(first.values())
 
 
-@pytest.mark.parametrize(("edition", "path"), NOTEBOOKS,
-                         ids=[f"{edition}-{path.stem}" for edition, path in NOTEBOOKS])
-def test_the_notebook_runs_top_to_bottom(runs, edition, path):
-    seconds, error = runs[(edition, path.name)]
+RUNS = _distinct(NOTEBOOKS)
+
+
+@pytest.mark.parametrize(("edition", "path"), RUNS,
+                         ids=[f"{edition}-{path.stem}" for edition, path in RUNS])
+def test_the_notebook_runs_top_to_bottom(edition, path, tmp_path):
+    # one test a notebook: `make check-student` runs them on both cores (pytest-xdist)
+    seconds, error = _run(path, tmp_path)
+    print(f"{edition}/{path.name} ran in {seconds:.0f} s")
     assert error is None, f"{edition} notebook {path.name} stops on Run All:\n{error}"
+
+
+def test_both_editions_have_their_notebooks():
+    names = {edition: sorted(path.name for e, path in NOTEBOOKS if e == edition)
+             for edition in EDITIONS}
+    assert names["reader"], f"no reader notebooks in {READER}: run `make book`"
+    assert names["student"] == names["reader"], f"run `make book-student`: {names}"
 
 
 def _imports(source):
