@@ -15,12 +15,13 @@ import ast
 import json
 import re
 import shutil
-import subprocess
-import sys
 import time
 from pathlib import Path
 
+import nbformat
 import pytest
+from nbclient import NotebookClient
+from nbclient.exceptions import CellExecutionError
 
 ROOT = Path(__file__).resolve().parents[2]
 READER = ROOT / "_build" / "notebooks"
@@ -37,15 +38,20 @@ def _code(path):
 
 
 def _run(path, folder):
-    """Execute the notebook at ``path`` in ``folder``: (seconds, error text or None)."""
+    """Execute the notebook at ``path`` in ``folder``: (seconds, error text or None).
+
+    nbclient, as `jupyter nbconvert --execute` runs it, in this process (so nbformat and
+    nbclient load once per worker), with a new kernel whose working folder is ``folder``.
+    """
     shutil.copy2(path, folder / path.name)
+    nb = nbformat.read(folder / path.name, as_version=4)
     started = time.perf_counter()
-    done = subprocess.run(
-        [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
-         "--ExecutePreprocessor.kernel_name=python3",
-         f"--ExecutePreprocessor.timeout={TIMEOUT}", "--output", f"run-{path.name}",
-         path.name], cwd=folder, capture_output=True, text=True)
-    error = None if done.returncode == 0 else done.stderr[-3000:]
+    try:
+        NotebookClient(nb, timeout=TIMEOUT, kernel_name="python3",
+                       resources={"metadata": {"path": str(folder)}}).execute()
+        error = None
+    except CellExecutionError as failure:
+        error = str(failure)[-3000:]
     return time.perf_counter() - started, error
 
 
