@@ -44,6 +44,7 @@ sphinx:
     unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
+    no_thebe: book/_ext/patches  # Jupyter Book always loads sphinx-thebe: its files and Binder config left out
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     numfig: true

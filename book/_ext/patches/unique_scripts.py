@@ -1,9 +1,10 @@
 """Write each inline <script> of a page once.
 
-Fixes: an inline script added after the HTML builder has started, like sphinx-thebe's
-``const THEBE_JS_URL = ...``, is registered once with the file name ``None`` and once with
-``""``, so Sphinx 7.4 writes it twice and the browser reports the second ``const`` as a
-SyntaxError on every page (a console error in tests/browser). This keeps the first of each
+Fixes: an inline script added after the HTML builder has started, like
+sphinx-togglebutton's ``var togglebuttonSelector = ...``, is registered once with the file
+name ``None`` and once with ``""``, so Sphinx 7.4 writes it twice on every page; a second
+``const`` (sphinx-thebe's ``THEBE_JS_URL``, before no_thebe.py left thebe out) is a
+SyntaxError in the browser (a console error in tests/browser). This keeps the first of each
 script that has the same file name, priority and attributes.
 
 Upstream: sphinx-doc/sphinx#13402 ("Replace ``None`` filename with ``''`` in
