@@ -38,6 +38,7 @@ sphinx:
     - sphinx-mathjax-offline  # MathJax 3 copied into _build/html/_static/mathjax: no CDN
   local_extensions:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
+    search_numbers: book/_ext  # the search finds "13.26": dotted numbers kept whole
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
     # upstream issue and when it can go (tests/test_patches.py checks)

@@ -360,6 +360,18 @@ def test_search_works_offline(server, browser):
     assert not outside and not failed
 
 
+@pytest.mark.parametrize(("query", "page"), [("13.26", "book/13_4_rocket_performance.html"),
+                                             ("(13.79)", "book/13_6_optimal_staging.html")])
+def test_search_finds_an_equation_by_its_number(server, browser, query, page):
+    # Sphinx drops query words made of digits only; book/_ext/search_numbers.py keeps "13.26"
+    browser.get(urljoin(server, f"search.html?q={query}"))
+    WebDriverWait(browser, 20).until(
+        lambda b: "Search finished" in b.find_element(By.CSS_SELECTOR, ".search-summary").text
+    )
+    results = browser.find_elements(By.CSS_SELECTOR, "#search-results ul.search li a")
+    assert urljoin(server, page) in {urldefrag(a.get_attribute("href"))[0] for a in results}
+
+
 def test_axe_core_is_installed():
     if not AXE.exists():
         pytest.skip(f"{AXE} missing (npm not installed?): pages were not checked with axe-core")
