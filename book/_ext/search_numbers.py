@@ -24,8 +24,8 @@ class EnglishWithNumbers(SearchEnglish):
     _word_re = re.compile(rf"{NUMBERED}|\w+")
     js_splitter_code = (
         "function splitQuery(query) {\n"
-        f"  return query.match(/{NUMBERED}|[\\p{{Letter}}\\p{{Number}}_\\p{{Emoji_Presentation}}]+/gu)"
-        " || [];\n"
+        f"  return query.match(/{NUMBERED}|"
+        "[\\p{Letter}\\p{Number}_\\p{Emoji_Presentation}]+/gu) || [];\n"
         "}\n"
     )
 
