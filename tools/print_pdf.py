@@ -18,7 +18,6 @@ import argparse
 import base64
 import datetime
 import http.server
-import os
 import re
 import shutil
 import sys
@@ -26,8 +25,7 @@ import threading
 from functools import partial
 from pathlib import Path
 
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
+import chromium  # tools/chromium.py, beside this script
 
 WAIT_UNTIL_RENDERED = """
 const done = arguments[arguments.length - 1];
@@ -91,21 +89,12 @@ def single_page(html_dir):
 
 def print_pdf(html_dir, output, *, open_solutions, author, edition=""):
     """Print ``html_dir``/index.html to ``output``; return the number of contents entries."""
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-
     html_dir, output = Path(html_dir), Path(output)
     page = single_page(html_dir)
     httpd = http.server.ThreadingHTTPServer(
         ("127.0.0.1", 0), partial(QuietHandler, directory=str(html_dir)))
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--window-size=1280,1000"):
-        options.add_argument(flag)
-    driver = webdriver.Chrome(options=options, service=Service(CHROMEDRIVER))
+    driver = chromium.start(window=(1280, 1000))
     try:
         driver.set_script_timeout(300)
         driver.get(f"http://127.0.0.1:{httpd.server_port}/{page}")

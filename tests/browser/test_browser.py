@@ -34,11 +34,10 @@ from functools import cache, partial
 from pathlib import Path
 from urllib.parse import unquote, urldefrag, urljoin
 
+import chromium  # tools/chromium.py: every check starts its browser there
 import pytest
 from bs4 import BeautifulSoup
 from print_pdf import WAIT_UNTIL_RENDERED  # MathJax, fonts, images: as printed
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
@@ -59,8 +58,6 @@ HTML_MANAGER = NPM / "@jupyter-widgets" / "html-manager" / "dist"
 PHONE_SIZE = (390, 844)  # CSS px, portrait
 LEGIBLE_PX = 9  # smallest figure text on screen
 SMALLEST_FIGURE_TEXT_PX = _SMALL_SIZE / 72 * DPI  # in a figure's PNG at its own size
-CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
-CHROMEDRIVER = Path(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
 WIDTH = 1280
 # index.html only redirects to the root page; _static/ and _sources/ hold no pages
 PAGES = sorted(
@@ -74,8 +71,8 @@ INTERNAL = ("data:", "blob:", "about:", "chrome:", "chrome-extension:", "devtool
 WIDGET_REPR = re.compile(r"\b[A-Z]\w*\((children|value|description|layout)=")
 
 pytestmark = pytest.mark.skipif(
-    not (CHROMIUM.exists() and CHROMEDRIVER.exists()),
-    reason=f"browser test skipped: {CHROMIUM} and {CHROMEDRIVER} not installed",
+    not chromium.installed(),
+    reason=f"browser test skipped: {chromium.CHROMIUM} and {chromium.CHROMEDRIVER} not installed",
 )
 
 INSPECT_PAGE = """
@@ -178,22 +175,7 @@ def server():
 
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
-    options = webdriver.ChromeOptions()
-    options.binary_location = str(CHROMIUM)
-    for flag in (
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}",
-    ):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-    driver = webdriver.Chrome(options=options, service=Service(str(CHROMEDRIVER)))
+    driver = chromium.start(profile=tmp_path_factory.mktemp("chromium-profile"), logs=True)
     yield driver
     driver.quit()
 
