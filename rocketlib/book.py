@@ -23,7 +23,7 @@ import numbers
 
 import numpy as np
 
-from rocketlib.tables import table
+from rocketlib.tables import formatted, table
 
 __all__ = ["display_math", "glue_exercises", "glue_numbers", "printed_vs_ours", "rounded"]
 
@@ -82,8 +82,14 @@ def glue_numbers(*, digits, **values):
     Raises
     ------
     ValueError
-        If no value is given, ``digits`` is not an integer, or a value is not a
-        single real number (a string, a sequence, a boolean); nothing is glued then.
+        If no value is given, ``digits`` is not a whole number of decimals, or a value
+        is not a single real number (a string, a sequence, a boolean); nothing is
+        glued then.
+
+    Notes
+    -----
+    A value rounds as :func:`rocketlib.tables.formatted` shows it, so one that shows
+    as 0.000 is glued as 0.0, never -0.0.
 
     Examples
     --------
@@ -96,9 +102,9 @@ def glue_numbers(*, digits, **values):
     """
     if not values:
         raise ValueError("glue_numbers needs at least one name=value, got none")
-    if isinstance(digits, bool) or not isinstance(digits, numbers.Integral):
-        raise ValueError(f"digits must be an integer (decimals shown), got {digits!r}")
-    glued = {name: round(_real(name, value), int(digits)) + 0.0
+    if isinstance(digits, bool) or not isinstance(digits, numbers.Integral) or digits < 0:
+        raise ValueError(f"digits must be an integer >= 0 (decimals shown), got {digits!r}")
+    glued = {name: float(formatted(_real(name, value), f".{int(digits)}f"))
              for name, value in values.items()}
     glue = _glue()
     if glue is not None:
@@ -171,8 +177,8 @@ def printed_vs_ours(rows):
             last_digit = 10.0 ** -len(text.partition(".")[2])
         diff = ours - float(text.replace(",", ""))
         agrees = abs(diff) <= 0.5 * last_digit * (1 + 1e-9)
-        out.append((quantity, text, format(ours, fmt),
-                    "agrees" if agrees else f"off by {diff:+{fmt}}"))
+        out.append((quantity, text, formatted(ours, fmt),
+                    "agrees" if agrees else f"off by {formatted(diff, '+' + fmt)}"))
     return table(("quantity", "chapter", "rocketlib", "to the printed digits"), out)
 
 

@@ -4,13 +4,26 @@ Numbers are formatted by the caller (explicit precision), so stored notebook
 outputs stay the same on every machine. The result classes of the physics
 modules build their ``stage_table()`` with :func:`table`.
 
-``rounded`` and ``printed_vs_ours`` moved to :mod:`rocketlib.book` (the book's
-helpers); importing them from here still works, for notebooks not yet updated.
+A leaf of the library: it imports nothing of rocketlib, so every layer may use it.
+It holds the one rule for a number that rounds to zero: it is shown as ``0.000``,
+never ``-0.000`` (:func:`formatted`); :func:`fixed`, the book's glued numbers, its
+printed-against-ours tables and its LaTeX numbers all go through it.
+
+Examples
+--------
+>>> formatted(-0.0004, ".3f"), formatted(-0.0006, ".3f"), formatted(-0.4, "+,.0f")
+('0.000', '-0.001', '+0')
+>>> print(table(["quantity", "value"], [["v_bo [km/s]", fixed(5.7367, 3)]]))
+quantity     value
+-----------  -----
+v_bo [km/s]  5.737
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+__all__ = ["Table", "fixed", "formatted", "table"]
 
 
 @dataclass(frozen=True)
@@ -60,19 +73,36 @@ def table(header, rows):
     return Table(header, tuple(tuple(str(c) for c in row) for row in rows))
 
 
+def formatted(value, spec):
+    """``value`` formatted by ``spec``; a number that shows as zero has no minus sign.
+
+    Formatting -0.0004 with ``".3f"`` gives "-0.000", a sign that only says which way
+    the last bits of the arithmetic fell. The sign is dropped wherever every digit
+    shown (before any exponent) is zero. This is the library's one rule for it.
+
+    Parameters
+    ----------
+    value : float
+        A real number.
+    spec : str
+        A format spec, e.g. ``".3f"``, ``",.0f"``, ``"+.2f"``, ``".4g"``.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> formatted(-1e-9, ".3f"), formatted(-1e-9, ".3g"), formatted(-2.5e-4, "+.1%")
+    ('0.000', '-1e-09', '+0.0%')
+    """
+    text = format(value, spec)
+    mantissa = text.lower().partition("e")[0]
+    if "-" in mantissa and "0" in mantissa and not any(d in mantissa for d in "123456789"):
+        text = format(0.0, spec)
+    return text
+
+
 def fixed(value, decimals):
-    """``value`` with ``decimals`` decimals, never as "-0.000" for a tiny negative value."""
-    return f"{round(value, decimals) + 0.0:.{decimals}f}"
-
-
-_MOVED_TO_BOOK = ("printed_vs_ours", "rounded")
-
-
-def __getattr__(name):
-    # Thin re-exports of the helpers that moved to rocketlib.book (imported lazily: book
-    # imports this module).
-    if name in _MOVED_TO_BOOK:
-        from rocketlib import book
-
-        return getattr(book, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    """``value`` with ``decimals`` decimals, by the rule of :func:`formatted` (no "-0.000")."""
+    return formatted(value, f".{decimals}f")

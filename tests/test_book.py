@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+import rocketlib.exercises
 from rocketlib import book, tables
 from rocketlib.examples import EXAMPLE_13_5, Printed
 
@@ -34,7 +35,7 @@ def test_glue_numbers_rejects_anything_but_one_number_and_glues_nothing(glued, b
     assert glued == []
 
 
-@pytest.mark.parametrize("digits", [1.5, "3", True])
+@pytest.mark.parametrize("digits", [1.5, "3", True, -1])
 def test_glue_numbers_needs_whole_decimals(glued, digits):
     with pytest.raises(ValueError, match="digits must be an integer"):
         book.glue_numbers(digits=digits, x=1.0)
@@ -64,14 +65,33 @@ def test_printed_text_must_be_a_number():
         Printed("about 5")
 
 
-def test_old_locations_still_work():
-    assert tables.printed_vs_ours is book.printed_vs_ours
-    assert tables.rounded is book.rounded
-    from rocketlib.exercises import glue_exercises
+def test_printed_vs_ours_judges_to_the_last_printed_digit():
+    # Example 13.5: 7.928 km/s printed, 7.92850 km/s exact -> off by half a unit and more
+    t = book.printed_vs_ours([
+        ("v_bo [km/s]", "7.928", 7.928502, ".4f"),
+        ("m_E)1 [kg]", "18,948", 18_947.9055, ",.0f"),
+        ("m_p)1 [kg]", "131,990", 131_986.84, ",.0f", 10),
+    ])
+    assert [row[3] for row in t.rows] == ["off by +0.0005", "agrees", "agrees"]
+    assert t.rows[1][2] == "18,948"
 
-    assert callable(glue_exercises)
-    with pytest.raises(AttributeError):
-        tables.glue_numbers  # noqa: B018
+
+def test_printed_vs_ours_never_shows_negative_zero():
+    # -0.0004 shown with 3 decimals, and off by -0.0006 shown with 2 (a coarser format)
+    t = book.printed_vs_ours([("a", "0.00", -0.0004, ".3f"), ("b", "0.000", -0.0006, ".2f")])
+    assert t.rows == (("a", "0.00", "0.000", "agrees"), ("b", "0.000", "0.00", "off by +0.00"))
+
+
+def test_rounded_keeps_ten_significant_digits():
+    assert book.rounded(5657.237606560632) == 5657.237607
+    assert book.rounded(2 / 3, 3) == 0.667
+
+
+def test_the_book_helpers_live_only_in_the_book():
+    # the old re-exports of rocketlib.tables and rocketlib.exercises are gone
+    for name in ("rounded", "printed_vs_ours", "glue_numbers"):
+        assert not hasattr(tables, name), name
+    assert not hasattr(rocketlib.exercises, "glue_exercises")
 
 
 def test_without_myst_nb_nothing_is_glued_but_input_is_still_checked(monkeypatch):

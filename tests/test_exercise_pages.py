@@ -16,7 +16,7 @@ on its section's page exactly once:
   it, tagged to be left out of the HTML and of nbval's comparison.
 
 All five pages follow one pattern, checked here too: one set-up cell that glues the
-section's texts with ``rocketlib.exercises.glue_exercises`` (no helper of the page's
+section's texts with ``rocketlib.book.glue_exercises`` (no helper of the page's
 own), under each box a hidden ``EXERCISES["<id>"]`` cell for readers in Jupyter, the
 same placeholder self-check cell, and code lines that fit the book's width.
 """

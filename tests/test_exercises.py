@@ -468,7 +468,7 @@ def test_exercise_markdown_states_the_question_and_parts_but_no_answer():
 
 
 def test_glue_exercises_rejects_an_unknown_section():
-    from rocketlib.exercises import glue_exercises
+    from rocketlib.book import glue_exercises
 
     with pytest.raises(ValueError, match=r"section must be one of \['13.2'"):
         glue_exercises("13.9")

@@ -17,7 +17,8 @@ import rocketlib
 PACKAGE = Path(rocketlib.__file__).parent
 
 LAYERS = {
-    # already formatted cells as a table: no physics in it, used by the physics' results
+    # formatted cells and the one rule for a shown zero: a leaf, importing nothing of
+    # rocketlib, used by the physics' results and by the book's helpers alike
     "format": ("tables",),
     # the chapter's physics, from its constants and input checks up to sizing for orbit
     "physics": ("constants", "_validation", "atmosphere", "thrust", "orbits", "lagrange",
@@ -30,13 +31,6 @@ LAYERS = {
 }
 ORDER = tuple(name for modules in LAYERS.values() for name in modules)
 RANK = {name: rank for rank, name in enumerate(ORDER)}
-
-# Imports that point up, each a re-export kept because notebooks still import the name from
-# the old place (book/*.ipynb); each goes when no notebook does, and this entry with it.
-UPWARD_FOR_NOTEBOOKS = {
-    ("tables", "book"): "rounded and printed_vs_ours, re-exported lazily by rocketlib.tables",
-    ("exercises", "book"): "glue_exercises, wrapped by rocketlib.exercises",
-}
 
 GUI = ("matplotlib", "ipywidgets", "IPython", "myst_nb")
 
@@ -111,15 +105,13 @@ def test_every_import_points_down():
             continue  # the public API re-exports; a package's modules among themselves
         if imported == "rocketlib" or RANK[top(imported)] > RANK[top(importer)]:
             upward.append((top(importer), top(imported)))
-    assert sorted(set(upward)) == sorted(UPWARD_FOR_NOTEBOOKS), (
-        "an import points up (or a re-export for notebooks has gone: drop its entry)")
+    assert upward == [], f"imports that point up: {sorted(set(upward))}"
 
 
 def test_no_import_circle():
     graph = {}
     for importer, imported in arrows():
-        if (top(importer), top(imported)) not in UPWARD_FOR_NOTEBOOKS:
-            graph.setdefault(importer, set()).add(imported)
+        graph.setdefault(importer, set()).add(imported)
     done, path = set(), []
 
     def visit(node):
@@ -150,6 +142,10 @@ def test_imports_are_found_inside_functions_too():
     assert list(imports_in(source, "rocketlib.figures")) == [
         "numpy", "rocketlib._flight", "rocketlib.staging", "rocketlib.book",
         "rocketlib.figures.style"]
+
+
+def test_the_format_layer_is_a_leaf():
+    assert {imported for importer, imported in arrows() if importer == "tables"} == set()
 
 
 @pytest.mark.parametrize("module", [*LAYERS["format"], *LAYERS["physics"], *LAYERS["data"]])

@@ -40,16 +40,6 @@ __all__ = [
     "PartCheck",
     "check",
     "exercise",
-    "glue_exercises",
     "list_exercises",
 ]
 
-
-def glue_exercises(section):
-    """Glue a section's exercise texts for its page: :func:`rocketlib.book.glue_exercises`.
-
-    Kept here because the exercise pages import it from this package.
-    """
-    from rocketlib.book import glue_exercises as glue
-
-    return glue(section)
