@@ -1,4 +1,4 @@
-"""Helpers that only the book's notebooks use: gluing numbers, printed-against-ours tables.
+r"""Helpers that only the book's notebooks use: glued numbers and equations, printed tables.
 
 The physics modules never import this module; it sits on top of them, like the
 figures and widgets. Gluing uses myst-nb (installed with the book's
@@ -8,9 +8,15 @@ book calls them in cells it removes from the pages and the reader notebooks.
 
 Examples
 --------
->>> from rocketlib.book import printed_vs_ours, rounded
+>>> from rocketlib.book import display_math, latex_number, printed_vs_ours, rounded
 >>> rounded(5737.123456789012)
 5737.123457
+>>> latex_number(68_000, ",.0f")
+'68{,}000'
+>>> print(display_math("m_f = 9{,}714.3", "t_{bo} = 238.8").data)
+$$
+\begin{aligned}m_f &= 9{,}714.3\\[4pt]t_{bo} &= 238.8\end{aligned}
+$$
 >>> print(printed_vs_ours([("burnout speed [km/s]", "5.737", 5.7368, ".3f")]))
 quantity              chapter  rocketlib  to the printed digits
 --------------------  -------  ---------  ---------------------
@@ -25,7 +31,8 @@ import numpy as np
 
 from rocketlib.tables import formatted, table
 
-__all__ = ["display_math", "glue_exercises", "glue_numbers", "printed_vs_ours", "rounded"]
+__all__ = ["display_math", "glue_exercises", "glue_numbers", "latex_number", "printed_vs_ours",
+           "rounded"]
 
 
 def rounded(value, digits=10):
@@ -112,22 +119,82 @@ def glue_numbers(*, digits, **values):
             glue(name, value, display=False)
 
 
-def display_math(latex):
-    """A displayed equation, for ``{glue:md}``: typeset in the book and in Jupyter alike.
+def latex_number(value, spec):
+    """A number for LaTeX: formatted by ``spec``, thousands separators as ``{,}``.
+
+    In TeX math a bare comma is punctuation and is followed by a space; ``{,}`` keeps
+    "68{,}000" together. A value that shows as zero has no minus sign
+    (:func:`rocketlib.tables.formatted`).
 
     Parameters
     ----------
-    latex : str
-        The equation's LaTeX, without dollar signs.
+    value : float
+        A real number (a numpy scalar or 0-d array too).
+    spec : str
+        Its format spec, e.g. ``",.0f"``, ``".4f"``, ``"g"``.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a single real number.
+
+    Examples
+    --------
+    >>> latex_number(9714.2857, ",.1f"), latex_number(-1e-9, ".3f"), latex_number(0.05, "g")
+    ('9{,}714.3', '0.000', '0.05')
+    """
+    return formatted(_real("value", value), spec).replace(",", "{,}")
+
+
+def display_math(*lines, gap="4pt"):
+    r"""A displayed equation, for ``{glue:md}``: typeset in the book and in Jupyter alike.
+
+    One line is displayed as it is; several are set one under the other, aligned
+    at their first ``&`` (or at the first ``=`` where a line has no ``&``), ``gap``
+    apart. This is the book's one way to show an equation with its numbers:
+    ``glue("name", display_math(...), display=False)`` and, in the Markdown, a
+    ``{glue:md}`` block with ``:format: myst``.
+
+    Parameters
+    ----------
+    *lines : str
+        The equation's LaTeX, without dollar signs: one or more lines.
+    gap : str, optional
+        Extra space between lines, a TeX length ("4pt").
 
     Returns
     -------
     IPython.display.Markdown
         The equation between display-math delimiters, as Markdown.
+
+    Raises
+    ------
+    ValueError
+        If no line is given, or a line is not a non-empty string.
+
+    Examples
+    --------
+    >>> print(display_math(r"c = I_\mathrm{sp}\,g_0 = 3825.9\ \mathrm{m/s}").data)
+    $$
+    c = I_\mathrm{sp}\,g_0 = 3825.9\ \mathrm{m/s}
+    $$
     """
     from IPython.display import Markdown
 
-    return Markdown(f"$$\n{latex}\n$$")
+    if not lines:
+        raise ValueError("display_math needs at least one line of LaTeX, got none")
+    for k, line in enumerate(lines):
+        if not isinstance(line, str) or not line.strip():
+            raise ValueError(f"lines[{k}] must be a non-empty LaTeX string, got {line!r}")
+    if len(lines) == 1:
+        return Markdown(f"$$\n{lines[0]}\n$$")
+    rows = [line if "&" in line else line.replace("=", "&=", 1) for line in lines]
+    body = rf"\\[{gap}]".join(rows)
+    return Markdown(f"$$\n\\begin{{aligned}}{body}\\end{{aligned}}\n$$")
 
 
 def _glue():

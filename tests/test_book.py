@@ -87,6 +87,35 @@ def test_rounded_keeps_ten_significant_digits():
     assert book.rounded(2 / 3, 3) == 0.667
 
 
+@pytest.mark.parametrize(("value", "spec", "latex"), [
+    (68_000.0, ",.0f", "68{,}000"), (9714.2857, ",.1f", "9{,}714.3"), (np.float64(244.1), ".2f",
+                                                                        "244.10"),
+    (-1e-9, ".3f", "0.000"), (-0.44498, ".5f", "-0.44498"), (0.05, "g", "0.05"),
+    (np.array(3.5), "g", "3.5"),
+])
+def test_latex_number(value, spec, latex):
+    assert book.latex_number(value, spec) == latex
+
+
+@pytest.mark.parametrize("bad", ["68000", [1.0], True])
+def test_latex_number_takes_one_number(bad):
+    with pytest.raises(ValueError, match="value must be a real number"):
+        book.latex_number(bad, ",.0f")
+
+
+def test_display_math_one_line_and_several_aligned():
+    assert book.display_math(r"c = 3825.9").data == "$$\nc = 3825.9\n$$"
+    several = book.display_math(r"m_f = 9{,}714.3", r"t_{bo} &= 238.8", gap="6pt").data
+    assert several == ("$$\n\\begin{aligned}m_f &= 9{,}714.3\\\\[6pt]t_{bo} &= 238.8"
+                       "\\end{aligned}\n$$")
+
+
+@pytest.mark.parametrize("lines", [(), ("",), ("x = 1", 2.0)])
+def test_display_math_needs_lines_of_latex(lines):
+    with pytest.raises(ValueError, match="display_math needs|lines\\[1\\]|lines\\[0\\]"):
+        book.display_math(*lines)
+
+
 def test_the_book_helpers_live_only_in_the_book():
     # the old re-exports of rocketlib.tables and rocketlib.exercises are gone
     for name in ("rounded", "printed_vs_ours", "glue_numbers"):
