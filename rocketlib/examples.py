@@ -10,8 +10,14 @@ where a name ends in ``_deg``), with:
   name with its unit (``"burnout speed [km/s]"``) to a :class:`Printed` value that
   keeps the printed text, and so its precision.
 
+Besides the numbered examples and problems, the cases the text works out in passing
+(the turning rate of Section 13.2, the single stage to orbit of Section 13.5, the
+percentages it quotes after Examples 13.4 and 13.5) and the typical values it quotes
+(:data:`TYPICAL_VALUES`) are here too, with what it prints for them.
+
 Notebooks, exercises, figures, tests and benchmarks take their data from here;
-nothing else types a vehicle in.
+nothing else types a vehicle in, nor a printed value: a page that sets its result
+beside the chapter's takes the chapter's from ``printed``.
 
 Examples
 --------
@@ -37,6 +43,7 @@ __all__ = [
     "EXAMPLE_13_3_PROGRAM",
     "EXAMPLE_13_4",
     "EXAMPLE_13_5",
+    "EXAMPLE_13_6",
     "EXAMPLE_13_7",
     "PROBLEM_13_1",
     "PROBLEM_13_2",
@@ -44,14 +51,21 @@ __all__ = [
     "PROBLEM_13_4",
     "PROBLEM_13_5",
     "PROBLEM_13_6",
+    "SECTION_13_2_TURNING_RATE",
+    "SECTION_13_5_SINGLE_STAGE_TO_ORBIT",
+    "TYPICAL_VALUES",
     "ConstrainedExtremumProblem",
+    "FlightState",
     "GravityTurnVehicle",
     "LaunchVehicle",
+    "LineConstrainedExtremum",
     "OptimalStagingData",
     "Printed",
+    "QuotedValues",
     "RestrictedStagingData",
     "RoundTripData",
     "SimilarStagesVehicle",
+    "SingleStageRatios",
     "SingleStageRocket",
     "StagedSoundingData",
 ]
@@ -112,6 +126,89 @@ def _printed(**entries):
     for key, value in entries.items():
         out[key] = Printed(*value) if isinstance(value, tuple) else Printed(value)
     return MappingProxyType(out)
+
+
+# ---------------------------------------------------------------------------------------------
+# Typical values the text quotes; Section 13.2's turning rate
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class QuotedValues:
+    """Numbers the chapter quotes in its running text, not worked out from data.
+
+    Attributes
+    ----------
+    printed : Mapping[str, Printed]
+        Each value as printed, the unit in its key.
+    """
+
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+
+TYPICAL_VALUES = QuotedValues(printed=_printed(**{
+    "solid propellant Isp, low [s]": "200",
+    "solid propellant Isp, high [s]": "300",
+    "liquid propellant Isp, low [s]": "250",
+    "liquid propellant Isp, high [s]": "450",
+    "ion propulsion Isp, above [s]": ("10,000", 1),
+    "liftoff thrust-to-weight, low": "1.3",
+    "liftoff thrust-to-weight, high": "2",
+}))
+"""Typical values quoted in the text of Sections 13.3 and 13.4.
+
+The specific impulse of chemical rockets: 200-300 s with solid propellants,
+250-450 s with liquid ones; above 10^4 s for ion propulsion (Section 13.3). The
+thrust-to-weight ratio of a launch vehicle at liftoff: 1.3 to 2 (Section 13.4).
+"""
+
+
+@dataclass(frozen=True)
+class FlightState:
+    """One instant of a flight: speed, flight-path angle and altitude (Section 13.2).
+
+    Attributes
+    ----------
+    speed : float
+        Speed v [m/s].
+    gamma_deg : float
+        Flight-path angle gamma above the local horizontal [deg].
+    altitude : float
+        Altitude h [m].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    speed: float
+    gamma_deg: float
+    altitude: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+    def flight_path_angle_rate_inputs(self) -> dict:
+        """Keyword arguments of :func:`rocketlib.flight_path_angle_rate`.
+
+        Examples
+        --------
+        >>> from rocketlib import flight_path_angle_rate
+        >>> s = SECTION_13_2_TURNING_RATE
+        >>> round(flight_path_angle_rate(**s.flight_path_angle_rate_inputs()), 2)
+        -0.44
+        >>> s.printed["turning rate [deg/s]"].value
+        -0.44
+        """
+        return {"speed": self.speed, "gamma_deg": self.gamma_deg, "altitude": self.altitude}
+
+
+SECTION_13_2_TURNING_RATE = FlightState(
+    speed=110.0,
+    gamma_deg=85.0,
+    altitude=2e3,
+    printed=_printed(**{"turning rate [deg/s]": "-0.44"}),
+)
+"""Section 13.2's turning rate after pitchover: gamma = 85 deg, v = 110 m/s (250 mph),
+h = 2 km, for which Eq. (13.7) gives dgamma/dt = -0.44 deg/s."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -288,6 +385,7 @@ EXAMPLE_13_3 = GravityTurnVehicle(
         "gravity loss [km/s]": "1.410",
         "max q [kPa]": "15.8",
         "time of max q [s]": "66.6",
+        "burn time in the statement [s]": "260",
     }),
 )
 """Example 13.3: the rocket of Example 13.2 on a gravity turn, as the text states it.
@@ -297,7 +395,9 @@ this example gives the thrust as 933.913 kN (Example 13.2 prints 933.91 kN for
 the same engine: :data:`EXAMPLE_13_2` keeps that). ``printed`` holds the twelve
 lines of the example's program output, keyed like
 :meth:`rocketlib.GravityTurnResult.in_chapter_units`, and the max-q figures
-quoted with Fig. 13.3 (15.8 kPa at 66.6 s).
+quoted with Fig. 13.3 (15.8 kPa at 66.6 s), and the burnout time the example's
+statement gives, 260 s, which Eq. (13.25) does not give for these data (the
+program's own output prints 238.776 s).
 """
 
 _M0_PROGRAM = 149_912 * 0.4536  # 149,912 lb in kg: 68,000.08 kg
@@ -394,13 +494,15 @@ EXAMPLE_13_4 = RestrictedStagingData(
         "2-stage propellant mass 1 [kg]": ("131,990", 10),
         "2-stage propellant mass 2 [kg]": ("29,513", 1),
         "2-stage second stage share of total mass [%]": "22.4",
+        "2-stage gain in burnout speed over 1 stage [%]": "31",
     }),
 )
 """Example 13.4: one and two similar stages (Isp 350 s, eps 0.15, pi_PL 0.05, m_PL 10 t).
 
 ``restricted_staging_inputs(1)`` is the single stage (a), ``restricted_staging_inputs(2)``
-the two-stage vehicle (b). ``printed`` holds the boxed answers and the 22.4 %
-share of the second stage with its payload in the total mass.
+the two-stage vehicle (b). ``printed`` holds the boxed answers, the 22.4 %
+share of the second stage with its payload in the total mass, and the 31 % by which
+the text after the example says two stages beat one.
 """
 
 EXAMPLE_13_5 = RestrictedStagingData(
@@ -418,12 +520,59 @@ EXAMPLE_13_5 = RestrictedStagingData(
         "propellant mass 2 [kg]": ("39,556", 1),
         "propellant mass 3 [kg]": ("14,573", 1),
         "limit burnout speed [km/s]": "8.743",
+        "gain in burnout speed over 2 stages [%]": "7",
+        "limit over 3 stages [%]": "10",
     }),
 )
 """Example 13.5: Example 13.4's data with three similar stages.
 
-``printed`` also holds the limit of Eq. (13.61) for the same data, 8.743 km/s,
-which the chapter works out after Eq. (13.61) (``limit_inputs()``).
+``printed`` also holds the 7 % by which the text after the example says three stages
+beat two, and the limit of Eq. (13.61) for the same data, 8.743 km/s, which the
+chapter works out after Eq. (13.61) (``limit_inputs()``), 10 % above three stages.
+"""
+
+
+@dataclass(frozen=True)
+class SingleStageRatios:
+    """One stage given by its ratios, to be weighed against orbital speed (Section 13.5).
+
+    Attributes
+    ----------
+    structural_ratio : float
+        eps = m_E / (m_E + m_p), Eq. (13.34) [-].
+    payload_ratio : float
+        lambda = m_PL / (m_E + m_p), Eq. (13.33) [-].
+    isp : float
+        A specific impulse to try it with [s].
+    printed : Mapping[str, Printed]
+        The chapter's printed answers, the unit in each key.
+    """
+
+    structural_ratio: float
+    payload_ratio: float
+    isp: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+
+SECTION_13_5_SINGLE_STAGE_TO_ORBIT = SingleStageRatios(
+    structural_ratio=0.1,
+    payload_ratio=0.05,
+    isp=300.0,
+    printed=_printed(**{
+        "v_bo / (Isp g0)": "1.94",
+        "v_bo / Isp [km/s per s]": "0.019",
+        "burnout speed [km/s]": "5.7",
+        "circular speed at the surface [km/s]": "7.905",
+        "minimum Isp [s]": "416",
+    }),
+)
+"""Section 13.5, after Eq. (13.39): can one stage reach orbit?
+
+eps = 0.1 (the floor the text puts on the structural ratio), lambda = 0.05 and a
+typical chemical Isp of 300 s. The text prints v_bo = 1.94 Isp g0 = 0.019 Isp
+(km/s), 5.7 km/s at 300 s, the circular speed 7.905 km/s at the earth's surface,
+and 416 s as the least Isp that reaches it.
 """
 
 
@@ -482,6 +631,49 @@ PROBLEM_13_4 = SimilarStagesVehicle(
 )
 """Problem 13.4: three similar stages, Isp 310 s, 150 t in all of which 20 t is empty
 mass, and a 10 t payload. The stage masses it asks for have no printed answer."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Lagrange multipliers: Example 13.6
+# ---------------------------------------------------------------------------------------------
+
+
+def _example_13_6_z(x, y):
+    """z = -x^2 - y^2, the function of Example 13.6."""
+    return -(x**2) - y**2
+
+
+@dataclass(frozen=True)
+class LineConstrainedExtremum:
+    """A function to make stationary along a straight line (Section 13.6.1).
+
+    Attributes
+    ----------
+    function : callable
+        f(x, y), taking and returning numpy arrays.
+    slope, intercept : float
+        The line y = slope x + intercept.
+    printed : Mapping[str, Printed]
+        The chapter's printed answers.
+    """
+
+    function: Callable
+    slope: float
+    intercept: float
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+
+EXAMPLE_13_6 = LineConstrainedExtremum(
+    function=_example_13_6_z,
+    slope=2.0,
+    intercept=3.0,
+    printed=_printed(**{"eta": "1.2", "x": "-1.2", "y": "0.6", "z": "-1.8"}),
+)
+"""Example 13.6: the extremum of z = -x^2 - y^2 on the line y = 2x + 3.
+
+The chapter finds eta = 1.2 and the point x = -1.2, y = 0.6, where z = -1.8, a
+maximum."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -619,13 +811,16 @@ PROBLEM_13_1 = StagedSoundingData(
     ),
     payload_mass=100.0,
     coast_times=(3.0,),
+    printed=_printed(**{"max altitude for the chapter's own data [km]": "322"}),
 )
 """The course's own Problem 13.1: a two-stage solid sounding rocket, our data.
 
 Our copy of the chapter lacks the data table of its Problem 13.1 (only the 3 s
 coast and the answer, 322 km, survive), so the course poses a problem of the same
 kind with its own stages: 450 + 150 kg at 230 s and 30 kg/s, then 100 + 50 kg at
-240 s and 5 kg/s, a 100 kg payload and the 3 s coast. No printed answer applies.
+240 s and 5 kg/s, a 100 kg payload and the 3 s coast. ``printed`` keeps the
+chapter's answer for the record; it belongs to the missing data, so no answer here
+is checked against it.
 """
 
 
@@ -761,7 +956,8 @@ PROBLEM_13_5 = ConstrainedExtremumProblem(
     printed=_printed(**{
         "z local max": "0.1716", "x at z local max": "0.2929", "y at z local max": "-0.7071",
         "z max": "5.828", "x at z max": "1.707", "y at z max": "0.7071",
-        "z min": "0",
+        "z min": "0", "x at z min 1": "0", "y at z min 1": "0", "x at z min 2": "1",
+        "y at z min 2": "-1",
     }),
 )
 """Problem 13.5: the stationary values of z = (x + y)^2 on the circle (x - 1)^2 + y^2 = 1.

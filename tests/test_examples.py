@@ -1,19 +1,26 @@
 """rocketlib.examples: the chapter's data sets, and their printed answers reached to the digit.
 
 Each example's inputs go through rocketlib and every printed answer stored with it is met
-to half a unit of its last printed digit, except the two the chapter itself rounds
-differently (named below, and explained where they are tested in test_staging.py and
-test_tables.py). So a typo in a stored input or printed value cannot pass.
+to half a unit of its last printed digit, except the few the chapter itself rounds
+differently (CHAPTER_ROUNDING: met to one unit), the few that do not follow from its data
+(CHAPTER_SLIPS: tested to differ) and the one that belongs to data we do not have
+(NOT_OURS), each with its reason below. So a typo in a stored input or printed value
+cannot pass.
 """
 
 import dataclasses
+import math
 
+import numpy as np
 import pytest
 
 from rocketlib import (
     G0,
+    burn_time,
     burnout_velocity_limit,
+    circular_orbit_speed,
     extrema_on_circle,
+    flight_path_angle_rate,
     optimal_staging,
     restricted_staging,
     sounding_rocket,
@@ -24,16 +31,33 @@ from rocketlib import examples as ex
 CHAPTER_ROUNDING = {
     ("EXAMPLE_13_5", "burnout speed [km/s]"): "7.92850 km/s, printed 7.928 (truncated)",
     ("EXAMPLE_13_7", "payload fraction"): "5000/191,200 of the rounded m0: 0.02615 exact",
+    ("SECTION_13_5_SINGLE_STAGE_TO_ORBIT", "v_bo / (Isp g0)"): "ln n = 1.9459, printed 1.94 "
+    "(truncated)",
+}
+# printed value -> why it does not follow from the data at all (ours is tested to differ)
+CHAPTER_SLIPS = {
+    ("SECTION_13_5_SINGLE_STAGE_TO_ORBIT", "minimum Isp [s]"): "7.905/0.019 of the rounded "
+    "coefficient; the unrounded one gives 414.1 s",
+}
+# printed value -> why there is nothing of ours to set beside it
+NOT_OURS = {
+    ("PROBLEM_13_1", "max altitude for the chapter's own data [km]"): "the chapter's data table "
+    "is missing from our copy; the course's Problem 13.1 has data of its own",
 }
 
 
 def assert_printed(name, ours):
     printed = getattr(ex, name).printed
-    assert set(ours) == set(printed), name
+    assert set(ours) == {k for k in printed if (name, k) not in NOT_OURS}, name
     for key, p in printed.items():
+        if (name, key) in NOT_OURS:
+            continue
         slack = 2 if (name, key) in CHAPTER_ROUNDING else 1
         half = 0.5 * p.resolution * (1 + 1e-9)  # a value exactly half-way rounds either way
-        assert ours[key] == pytest.approx(p.value, abs=slack * half), (name, key)
+        if (name, key) in CHAPTER_SLIPS:
+            assert ours[key] != pytest.approx(p.value, abs=2 * half), (name, key)
+        else:
+            assert ours[key] == pytest.approx(p.value, abs=slack * half), (name, key)
 
 
 def test_example_13_2():
@@ -75,11 +99,16 @@ def test_examples_13_4_and_13_5():
         "2-stage propellant mass 2 [kg]": two.propellant_masses[1],
         "2-stage second stage share of total mass [%]":
             100 * two.initial_masses[1] / two.total_mass,
+        "2-stage gain in burnout speed over 1 stage [%]":
+            100 * (two.burnout_velocity / one.burnout_velocity - 1),
     })
     three = restricted_staging(**ex.EXAMPLE_13_5.restricted_staging_inputs())
+    limit = burnout_velocity_limit(**ex.EXAMPLE_13_5.limit_inputs())
     ours = {"burnout speed [km/s]": three.burnout_velocity / 1e3,
-            "limit burnout speed [km/s]":
-                burnout_velocity_limit(**ex.EXAMPLE_13_5.limit_inputs()) / 1e3}
+            "limit burnout speed [km/s]": limit / 1e3,
+            "gain in burnout speed over 2 stages [%]":
+                100 * (three.burnout_velocity / two.burnout_velocity - 1),
+            "limit over 3 stages [%]": 100 * (limit / three.burnout_velocity - 1)}
     for i in range(3):
         ours[f"empty mass {i + 1} [kg]"] = three.empty_masses[i]
         ours[f"propellant mass {i + 1} [kg]"] = three.propellant_masses[i]
@@ -111,7 +140,64 @@ def test_problems_13_4_and_13_5():
     assert_printed("PROBLEM_13_5", {
         "z local max": local.value, "x at z local max": local.x, "y at z local max": local.y,
         "z max": top.value, "x at z max": top.x, "y at z max": top.y, "z min": zero_a.value,
+        "x at z min 1": zero_a.x, "y at z min 1": zero_a.y, "x at z min 2": zero_b.x,
+        "y at z min 2": zero_b.y,
     })
+
+
+def test_example_13_3_states_a_burn_time_its_data_do_not_give():
+    # the printed program output is tested against our ascent in test_trajectory.py; the
+    # statement's t_bo = 260 s is not what Eq. (13.25) gives, 238.776 s as the program prints
+    # (for its T = 1.4 m0 g0; the same printed mapping)
+    v = ex.EXAMPLE_13_3_PROGRAM
+    t_bo = burn_time(v.isp, mass_ratio=v.mass_ratio, thrust_to_weight=v.thrust_to_weight)
+    assert t_bo == pytest.approx(v.printed["burn time [s]"].value, abs=5e-4)
+    assert v.printed["burn time in the statement [s]"].value - t_bo > 20
+
+
+def test_section_13_2_turning_rate():
+    s = ex.SECTION_13_2_TURNING_RATE
+    assert_printed("SECTION_13_2_TURNING_RATE", {
+        "turning rate [deg/s]": flight_path_angle_rate(**s.flight_path_angle_rate_inputs())})
+
+
+def test_section_13_5_single_stage_to_orbit():
+    s = ex.SECTION_13_5_SINGLE_STAGE_TO_ORBIT
+    # Eqs. (13.38)-(13.39) by hand: n = (1 + lambda) / (eps + lambda)
+    ln_n = math.log((1 + s.payload_ratio) / (s.structural_ratio + s.payload_ratio))
+    v_circ = circular_orbit_speed(0.0)
+    assert_printed("SECTION_13_5_SINGLE_STAGE_TO_ORBIT", {
+        "v_bo / (Isp g0)": ln_n, "v_bo / Isp [km/s per s]": ln_n * G0 / 1e3,
+        "burnout speed [km/s]": s.isp * G0 * ln_n / 1e3,
+        "circular speed at the surface [km/s]": v_circ / 1e3,
+        "minimum Isp [s]": v_circ / (G0 * ln_n),
+    })
+    # the chapter's own division of its rounded numbers does give its 416 s
+    printed = s.printed
+    assert (printed["circular speed at the surface [km/s]"].value
+            / printed["v_bo / Isp [km/s per s]"].value) == pytest.approx(416, abs=0.5)
+
+
+def test_example_13_6():
+    e = ex.EXAMPLE_13_6
+    # Eqs. (13.66) for h = f + eta (y - a x - b), f = -x^2 - y^2: linear in (x, y, eta)
+    a, b = e.slope, e.intercept
+    x, y, eta = np.linalg.solve([[-2.0, 0.0, -a], [0.0, -2.0, 1.0], [-a, 1.0, 0.0]],
+                                [0.0, 0.0, b])
+    assert_printed("EXAMPLE_13_6", {"eta": eta, "x": x, "y": y, "z": e.function(x, y)})
+
+
+def test_problem_13_1_keeps_the_chapters_answer_for_the_record():
+    assert_printed("PROBLEM_13_1", {})
+    assert ex.PROBLEM_13_1.printed["max altitude for the chapter's own data [km]"].value == 322
+
+
+def test_typical_values_quoted_in_the_text():
+    t = ex.TYPICAL_VALUES.printed
+    for kind in ("solid propellant Isp", "liquid propellant Isp", "liftoff thrust-to-weight"):
+        unit = " [s]" if "Isp" in kind else ""
+        assert t[f"{kind}, low{unit}"].value < t[f"{kind}, high{unit}"].value
+    assert t["ion propulsion Isp, above [s]"].value == 1e4
 
 
 def test_every_data_set_is_frozen_and_named_in_all():

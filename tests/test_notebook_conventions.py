@@ -6,6 +6,7 @@ formatter (rocketlib.book.latex_number), and the chapter's printed values taken 
 rocketlib.examples rather than typed into a notebook.
 """
 
+import ast
 import json
 import re
 from pathlib import Path
@@ -37,3 +38,40 @@ def test_one_latex_number_formatter(path):
     for source in cells(path, "code"):
         assert '"{,}"' not in source and "'{,}'" not in source, (
             f"{path.name}: a LaTeX thousands separator by hand (use latex_number)")
+
+
+def _is_literal(node):
+    if isinstance(node, ast.Constant):
+        return isinstance(node.value, int | float | str) and not isinstance(node.value, bool)
+    if isinstance(node, ast.UnaryOp):
+        return _is_literal(node.operand)
+    if isinstance(node, ast.Tuple | ast.List | ast.Set):
+        return bool(node.elts) and all(_is_literal(e) for e in node.elts)
+    if isinstance(node, ast.Dict):
+        return bool(node.values) and all(_is_literal(v) for v in node.values)
+    return False
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_printed_values_come_from_the_examples(path):
+    # a name for the chapter's printed values is never given typed numbers: they are data
+    # of rocketlib.examples (the `printed` of each example), which tests/test_examples.py
+    # checks against our own results
+    for source in cells(path, "code"):
+        for node in ast.walk(ast.parse(source)):
+            if not isinstance(node, ast.Assign):
+                continue
+            names = [t.id for t in node.targets if isinstance(t, ast.Name)]
+            for name in names:
+                if re.search(r"printed|chapter", name, re.I) and _is_literal(node.value):
+                    raise AssertionError(f"{path.name}: {name} = {ast.unparse(node.value)} "
+                                         "(put it in rocketlib.examples)")
+
+
+def test_the_literal_finder():
+    def first_value(text):
+        return ast.parse(text).body[0].value
+
+    assert _is_literal(first_value('PRINTED = {"x": "1.2", "y": "-0.6"}'))
+    assert _is_literal(first_value("CHAPTER_KM = 322"))
+    assert not _is_literal(first_value('printed = EXAMPLE_13_2.printed["x"]'))
