@@ -95,7 +95,8 @@ def top(name):
 def test_every_module_has_its_layer():
     assert {top(name) for name in MODULES} == set(ORDER)
     assert {n for n in MODULES if n.startswith("figures.")} == {
-        "figures.style", "figures.diagrams", "figures.ascent", "figures.staging"}
+        "figures.style", "figures.diagrams", "figures.ascent", "figures.staging",
+        "figures.multiplier"}
 
 
 def test_every_import_points_down():

@@ -23,8 +23,9 @@ than raising.
 Figures use the physics modules; the physics never imports this module.
 
 The functions live in submodules by kind: :mod:`~rocketlib.figures.style` (sizes and
-palette), :mod:`~rocketlib.figures.diagrams`, :mod:`~rocketlib.figures.ascent` and
-:mod:`~rocketlib.figures.staging`; every public name is imported here.
+palette), :mod:`~rocketlib.figures.diagrams`, :mod:`~rocketlib.figures.ascent`,
+:mod:`~rocketlib.figures.staging` and :mod:`~rocketlib.figures.multiplier` (the Lagrange
+multiplier of optimal staging); every public name is imported here.
 """
 
 from rocketlib.figures.ascent import (
@@ -42,6 +43,7 @@ from rocketlib.figures.diagrams import (
     stack_diagram,
     thrust_derivation_diagram,
 )
+from rocketlib.figures.multiplier import lagrange_speed_figure
 from rocketlib.figures.staging import (
     PayloadRatioPlot,
     StageCountPlot,
@@ -68,6 +70,7 @@ __all__ = [
     "forces_diagram",
     "gravity_turn_figure",
     "lagrange_figure",
+    "lagrange_speed_figure",
     "parallel_stack_diagram",
     "payload_ratio_figure",
     "pitchover_sensitivity_figure",
