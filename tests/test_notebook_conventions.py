@@ -2,8 +2,9 @@
 
 Read from the committed notebooks in book/: one way to show an equation with its numbers
 (rocketlib.book.display_math, glued and shown with ``{glue:md}``), one LaTeX number
-formatter (rocketlib.book.latex_number), and the chapter's printed values taken from
-rocketlib.examples rather than typed into a notebook.
+formatter (rocketlib.book.latex_number), the chapter's printed values taken from
+rocketlib.examples rather than typed into a notebook, and removed cells that only glue:
+what the reader reads is computed where the reader (and the downloaded notebook) has it.
 """
 
 import ast
@@ -75,3 +76,54 @@ def test_the_literal_finder():
     assert _is_literal(first_value('PRINTED = {"x": "1.2", "y": "-0.6"}'))
     assert _is_literal(first_value("CHAPTER_KM = 322"))
     assert not _is_literal(first_value('printed = EXAMPLE_13_2.printed["x"]'))
+
+
+# What a removed cell (remove-cell, remove-input) may call: glue and its formatting. Anything
+# computing what the reader reads (rocketlib's physics, a function the page defines, the
+# maths of math/numpy beyond unit conversion) belongs in a cell the reader sees.
+GLUE_ONLY = {
+    "glue", "glue_numbers", "glue_exercises", "display_math", "latex_number", "tex",
+    "printed_vs_ours", "table", "fixed", "formatted", "str", "float", "int", "len", "sum",
+    "abs", "max", "min", "round", "range", "zip", "enumerate", "list", "tuple", "dict",
+    "sorted", "format", "join", "replace", "items", "keys", "values", "radians", "degrees",
+    "ceil", "floor", "log10", "Markdown", "in_chapter_units", "append",
+}
+
+
+def _called(node):
+    func = node.func
+    if isinstance(func, ast.Name):
+        return func.id
+    if isinstance(func, ast.Attribute):
+        return func.attr
+    return None
+
+
+def _removed_cells(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    for k, cell in enumerate(nb["cells"]):
+        tags = set(cell.get("metadata", {}).get("tags", []))
+        if cell["cell_type"] == "code" and tags & {"remove-cell", "remove-input"}:
+            text = cell["source"]
+            yield k, text if isinstance(text, str) else "".join(text)
+
+
+# Pages whose removed cells still compute, each with why it is not changed here.
+REMOVED_CELLS_STILL_COMPUTE = {
+    "to_orbit": "rewritten on its own branch (the capstone, issue 17): its budget and verdict "
+                "cells move there",
+}
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_removed_cells_only_glue(path):
+    bad = []
+    for k, source in _removed_cells(path):
+        tree = ast.parse(source)
+        bad += [f"cell {k}: def {n.name}" for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)]
+        bad += [f"cell {k}: {_called(n)}()" for n in ast.walk(tree)
+                if isinstance(n, ast.Call) and _called(n) not in GLUE_ONLY | {None}]
+    if path.stem in REMOVED_CELLS_STILL_COMPUTE:
+        assert bad, f"{path.name} only glues now: drop it from REMOVED_CELLS_STILL_COMPUTE"
+        pytest.xfail(REMOVED_CELLS_STILL_COMPUTE[path.stem])
+    assert not bad, f"{path.name}: a removed cell computes: {', '.join(bad)}"
