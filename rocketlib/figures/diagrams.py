@@ -14,6 +14,7 @@ from matplotlib import patches
 from rocketlib._validation import (
     require_int_at_least,
 )
+from rocketlib.examples import EXAMPLE_13_6
 from rocketlib.figures.style import (
     _BLUE,
     _GREY,
@@ -438,7 +439,8 @@ def parallel_stack_diagram():
 def lagrange_figure():
     """The constrained maximum of Example 13.6, Fig. 13.9.
 
-    The surface z = -x^2 - y^2 and the constraint y = 2x + 3. Panel (a) maps z
+    The surface z = -x^2 - y^2 and the constraint y = 2x + 3, the data of
+    :data:`rocketlib.examples.EXAMPLE_13_6`. Panel (a) maps z
     over the xy plane with the constraint line; the line touches the contour
     z = -1.8 at the constrained extremum (-1.2, 0.6), where Eqs. (13.66) hold
     (solved here as the linear system they are, with eta = 1.2). Panel (b) is
@@ -450,24 +452,26 @@ def lagrange_figure():
     matplotlib.figure.Figure
         The two-panel figure.
     """
-    # Eqs. (13.66) for h = -(x^2 + y^2) + eta (y - 2x - 3): -2x - 2 eta = 0, -2y + eta = 0,
-    # y - 2x - 3 = 0, linear in (x, y, eta).
-    x0, y0, _eta = np.linalg.solve([[-2.0, 0.0, -2.0], [0.0, -2.0, 1.0], [-2.0, 1.0, 0.0]],
-                                   [0.0, 0.0, 3.0])
-    z0 = -(x0**2) - y0**2
+    # Eqs. (13.66) for h = -(x^2 + y^2) + eta (y - a x - b): -2x - a eta = 0, -2y + eta = 0,
+    # y - a x - b = 0, linear in (x, y, eta); a = 2, b = 3 (rocketlib.examples.EXAMPLE_13_6).
+    a, b, surface = EXAMPLE_13_6.slope, EXAMPLE_13_6.intercept, EXAMPLE_13_6.function
+    x0, y0, _eta = np.linalg.solve([[-2.0, 0.0, -a], [0.0, -2.0, 1.0], [-a, 1.0, 0.0]],
+                                   [0.0, 0.0, b])
+    z0 = surface(x0, y0)
+    line_text = f"$y = {a:g}x + {b:g}$"
 
     fig = _figure(3.4)
     ax_map, ax_line = fig.subplots(1, 2, width_ratios=[1.0, 1.1])
     grid = np.linspace(-3.0, 3.0, 121)
     x, y = np.meshgrid(grid, grid)
-    z = -(x**2) - y**2
+    z = surface(x, y)
     filled = ax_map.contourf(x, y, z, levels=np.arange(-18.0, 0.5, 1.0), cmap="viridis")
     ax_map.contour(x, y, z, levels=[-8.0, -4.0, -1.0], colors="white", linewidths=0.6)
     ax_map.contour(x, y, z, levels=[z0], colors=_INK, linewidths=1.2, linestyles="--")
     line_x = np.array([-3.0, 0.0])
-    ax_map.plot(line_x, 2 * line_x + 3, color=_ORANGE, lw=2.2)
-    ax_map.text(-2.25, 0.05, "$y = 2x + 3$", color=_INK, fontsize=_SMALL_SIZE,
-                rotation=math.degrees(math.atan(2.0)), ha="center", va="center",
+    ax_map.plot(line_x, a * line_x + b, color=_ORANGE, lw=2.2)
+    ax_map.text(-2.25, 0.05, line_text, color=_INK, fontsize=_SMALL_SIZE,
+                rotation=math.degrees(math.atan(a)), ha="center", va="center",
                 bbox={"facecolor": "white", "edgecolor": _ORANGE, "pad": 1.5})
     ax_map.plot(x0, y0, "o", color=_RED, ms=7, markeredgecolor="white")
     ax_map.annotate(f"$({x0:.1f},\\ {y0:.1f})$\n$z = {z0:.1f}$", xy=(x0, y0), xytext=(0.5, 1.9),
@@ -487,12 +491,12 @@ def lagrange_figure():
     bar.ax.tick_params(labelsize=_SMALL_SIZE)
 
     along = np.linspace(-3.0, 1.0, 201)
-    ax_line.plot(along, -(along**2) - (2 * along + 3) ** 2, color=_ORANGE, lw=2.2)
+    ax_line.plot(along, surface(along, a * along + b), color=_ORANGE, lw=2.2)
     ax_line.plot(x0, z0, "o", color=_RED, ms=7, markeredgecolor="white")
     ax_line.annotate(f"maximum on the line:\n$x = {x0:.1f}$, $z = {z0:.1f}$", xy=(x0, z0),
                      xytext=(x0, -10.0), ha="center", va="top", fontsize=_SMALL_SIZE,
                      arrowprops={"arrowstyle": "-", "color": _INK, "lw": 0.8})
-    _style(ax_line, "$x$ (with $y = 2x + 3$)", "$z = -x^2 - (2x + 3)^2$")
+    _style(ax_line, f"$x$ (with {line_text})", f"$z = -x^2 - ({a:g}x + {b:g})^2$")
     ax_line.set_title("(b) $z$ along the constraint", fontsize=_LABEL_SIZE, loc="left")
     ax_line.set_xlim(along[0], along[-1])
     return fig
