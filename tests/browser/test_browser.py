@@ -343,8 +343,9 @@ def test_search_works_offline(server, browser):
 
 
 @pytest.mark.parametrize(("query", "page"), [("13.26", "book/13_4_rocket_performance.html"),
-                                             ("(13.79)", "book/13_6_optimal_staging.html")])
-def test_search_finds_an_equation_by_its_number(server, browser, query, page):
+                                             ("(13.79)", "book/13_6_optimal_staging.html"),
+                                             ("Tsiolkovsky", "book/13_4_rocket_performance.html")])
+def test_search_finds_equation_numbers_and_key_names(server, browser, query, page):
     # Sphinx drops query words made of digits only; book/_ext/search_numbers.py keeps "13.26"
     browser.get(urljoin(server, f"search.html?q={query}"))
     WebDriverWait(browser, 20).until(
