@@ -96,7 +96,7 @@ def test_every_module_has_its_layer():
     assert {top(name) for name in MODULES} == set(ORDER)
     assert {n for n in MODULES if n.startswith("figures.")} == {
         "figures.style", "figures.diagrams", "figures.ascent", "figures.staging",
-        "figures.multiplier"}
+        "figures.multiplier", "figures.concept_map"}
 
 
 def test_every_import_points_down():

@@ -36,6 +36,7 @@ from rocketlib.figures.ascent import (
     pitchover_sensitivity_figure,
     thrust_altitude_figure,
 )
+from rocketlib.figures.concept_map import concept_map_figure as concept_map_figure
 from rocketlib.figures.diagrams import (
     forces_diagram,
     lagrange_figure,
