@@ -8,6 +8,7 @@ parts:
       - file: book/13_4_rocket_performance
       - file: book/13_5_restricted_staging
       - file: book/13_6_optimal_staging
+      - file: book/summary
   - caption: Beyond the chapter
     chapters:
       - file: book/to_orbit
