@@ -38,12 +38,14 @@ sphinx:
     - sphinx-mathjax-offline  # MathJax 3 copied into _build/html/_static/mathjax: no CDN
   local_extensions:
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
+    search_numbers: book/_ext  # the search finds "13.26": dotted numbers kept whole
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
     # upstream issue and when it can go (tests/test_patches.py checks)
     unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
+    no_thebe: book/_ext/patches  # Jupyter Book always loads sphinx-thebe: its files and Binder config left out
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     # The live parts (book/_ext/live): Figs 13.3, 13.4 and 13.8 run in the reader's browser,
