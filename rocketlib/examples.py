@@ -163,6 +163,15 @@ The specific impulse of chemical rockets: 200-300 s with solid propellants,
 thrust-to-weight ratio of a launch vehicle at liftoff: 1.3 to 2 (Section 13.4).
 """
 
+ION_THRUSTER_MASS_FLOW = 5e-6
+"""An electric thruster's propellant flow [kg/s]: ours, not the chapter's.
+
+The chapter quotes only the specific impulse of ion propulsion (above 10,000 s). A flow of
+5 mg/s is of the order of today's largest gridded ion thrusters (tens of kilowatts); with
+that Isp it gives about half a newton. The book's summary page uses it to set an ion
+engine's thrust beside a chemical stage's.
+"""
+
 
 @dataclass(frozen=True)
 class FlightState:

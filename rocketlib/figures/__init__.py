@@ -67,6 +67,7 @@ __all__ = [
     "PayloadRatioPlot",
     "StageCountPlot",
     "ascent_figure",
+    "concept_map_figure",
     "delta_v_budget_figure",
     "forces_diagram",
     "gravity_turn_figure",
