@@ -24,7 +24,7 @@ CHANGED_ELSEWHERE = pytest.mark.xfail(
     reason="rewritten by another change, which brings it to the page pattern", strict=True)
 
 PAGES = [
-    pytest.param("13_2_equations_of_motion", marks=CHANGED_ELSEWHERE),
+    "13_2_equations_of_motion",
     "13_3_thrust_equation",
     "13_4_rocket_performance",
     "13_5_restricted_staging",
