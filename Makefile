@@ -200,7 +200,7 @@ bench-live: $(STAMP)
 # The same two live paths in headless Chromium, on the built book: click -> live figure cold,
 # reload, next page, second figure; slider -> new image; the bytes a click fetches.
 bench-live-browser: book
-	LIVE_BASELINE=$(LIVE_BASELINE) $(BIN)/python benchmarks/bench_live_browser.py
+	LIVE_BASELINE=$(LIVE_BASELINE) PYTHONPATH=tools $(BIN)/python benchmarks/bench_live_browser.py
 
 # The lock tool, uv, pinned by the hashes of its wheels (tools/uv.txt), in its own venv.
 UV := .cache/uv/bin/uv

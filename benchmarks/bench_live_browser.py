@@ -34,8 +34,6 @@ import time
 from functools import partial
 from pathlib import Path
 
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
@@ -43,6 +41,7 @@ from selenium.webdriver.support.ui import WebDriverWait
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
+import chromium  # noqa: E402  (tools/chromium.py: make puts tools/ on PYTHONPATH)
 import live_baseline  # noqa: E402
 
 from rocketlib.widgets import EXPLORERS  # noqa: E402
@@ -51,8 +50,6 @@ HTML = ROOT / "_build" / "html"
 PAGES = {"fig-13-3": "book/13_4_rocket_performance.html",
          "fig-13-4": "book/13_5_restricted_staging.html",
          "fig-13-8": "book/13_5_restricted_staging.html"}
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
 # Times each move from its key to the image it brought (both pages swap the image's src).
 TIME_MOVES = """
 window.__moves = [];
@@ -87,13 +84,7 @@ def serve(folder):
 
 
 def browser():
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--window-size=1280,900"):
-        options.add_argument(flag)
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver = chromium.start(window=(1280, 900))
     driver.set_script_timeout(60)
     return driver
 

@@ -174,13 +174,6 @@ def server():
 
 
 @pytest.fixture(scope="module")
-def browser(tmp_path_factory):
-    driver = chromium.start(profile=tmp_path_factory.mktemp("chromium-profile"), logs=True)
-    yield driver
-    driver.quit()
-
-
-@pytest.fixture(scope="module")
 def screenshots():
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     return SCREENSHOTS

@@ -32,10 +32,9 @@ import time
 from functools import partial
 from pathlib import Path
 
+import chromium  # tools/chromium.py
 import pytest
-from selenium import webdriver
 from selenium.common.exceptions import TimeoutException
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
@@ -49,8 +48,6 @@ ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 TIMINGS = ROOT / "_build" / "live-timings.json"
 SCREENSHOTS = ROOT / "_build" / "screenshots" / "live"
-CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
-CHROMEDRIVER = Path(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
 PREFIX = "/course/"
 LIVE = HTML / "_static" / "live" / "manifest.json"
 AXE = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"  # make browser
@@ -71,7 +68,7 @@ CHOSEN = list(NUMBERS) if ALL else ["13.3"]
 needs_all = pytest.mark.skipif(not ALL, reason="in make test-live (LIVE_ALL=1)")
 
 pytestmark = [
-    pytest.mark.skipif(not (CHROMIUM.exists() and CHROMEDRIVER.exists()),
+    pytest.mark.skipif(not chromium.installed(),
                        reason="live test skipped: chromium and chromedriver not installed"),
     pytest.mark.skipif(not LIVE.exists(),
                        reason="live test skipped: the book was built without the live runtime"),
@@ -101,21 +98,6 @@ def server():
     yield f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
     httpd.shutdown()
     httpd.server_close()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    options = webdriver.ChromeOptions()
-    options.binary_location = str(CHROMIUM)
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--window-size=1280,900"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"performance": "ALL", "browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=options)
-    driver.set_script_timeout(120)
-    yield driver
-    driver.quit()
 
 
 def _requested_urls(driver):
