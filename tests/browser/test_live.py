@@ -34,7 +34,7 @@ from pathlib import Path
 
 import chromium  # tools/chromium.py
 import pytest
-from selenium.common.exceptions import TimeoutException
+from selenium.common.exceptions import TimeoutException, WebDriverException
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
@@ -577,7 +577,10 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     assert mark in _title_cell(browser), "the page does not show the reader's copy"
     box.find_element(By.CSS_SELECTOR, "[data-book-version=open]").click()
     # the page reloads on the book's version; the reader's copy is kept beside it
-    WebDriverWait(browser, 30).until(staleness_of(box))
+    # while the old document goes, Chromium may answer a check of its element with an
+    # inspector error instead of 'stale element': ask again until the element is stale
+    WebDriverWait(browser, 30, ignored_exceptions=(WebDriverException,)).until(
+        staleness_of(box))
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
     copy = name.replace(".ipynb", " (your copy).ipynb")
     kept = _files(browser, "get", copy)
