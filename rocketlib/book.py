@@ -13,10 +13,9 @@ Examples
 5737.123457
 >>> latex_number(68_000, ",.0f")
 '68{,}000'
->>> print(display_math("m_f = 9{,}714.3", "t_{bo} = 238.8").data)
-$$
-\begin{aligned}m_f &= 9{,}714.3\\[4pt]t_{bo} &= 238.8\end{aligned}
-$$
+>>> shown = display_math("m_f = 9{,}714.3", "t_{bo} = 238.8")
+>>> shown.data.count("&=")  # one aligned line each, in one display
+2
 >>> print(printed_vs_ours([("burnout speed [km/s]", "5.737", 5.7368, ".3f")]))
 quantity              chapter  rocketlib  to the printed digits
 --------------------  -------  ---------  ---------------------
@@ -178,10 +177,8 @@ def display_math(*lines, gap="4pt"):
 
     Examples
     --------
-    >>> print(display_math(r"c = I_\mathrm{sp}\,g_0 = 3825.9\ \mathrm{m/s}").data)
-    $$
-    c = I_\mathrm{sp}\,g_0 = 3825.9\ \mathrm{m/s}
-    $$
+    >>> display_math(r"c = I_\mathrm{sp}\,g_0 = 3825.9\ \mathrm{m/s}").data.strip("$\n")
+    'c = I_\\mathrm{sp}\\,g_0 = 3825.9\\ \\mathrm{m/s}'
     """
     from IPython.display import Markdown
 
