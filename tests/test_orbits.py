@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from ascent_reference import coast_to_apogee
 
 from rocketlib import (
     MIN_PERIGEE_ALTITUDE,
@@ -104,21 +104,9 @@ def test_osculating_orbit_from_the_eccentricity_vector():
 
 
 def _kepler_to_apogee(h, v, gamma_deg):
-    """Two-body motion integrated from the state to where the radial speed falls through 0."""
+    """Two-body motion integrated from the state to its apogee (the Cartesian reference's coast)."""
     g = math.radians(gamma_deg)
-
-    def rates(t, s):
-        r = math.hypot(s[0], s[1])
-        return [s[2], s[3], -MU * s[0] / r**3, -MU * s[1] / r**3]
-
-    def radial(t, s):
-        return s[0] * s[2] + s[1] * s[3]
-
-    radial.terminal, radial.direction = True, -1
-    sol = solve_ivp(rates, (0.0, 2e4), [0.0, R_E + h, v * math.cos(g), v * math.sin(g)],
-                    events=radial, method="DOP853", rtol=1e-12, atol=1e-6)
-    s = sol.y[:, -1]
-    return sol.t[-1], math.hypot(s[0], s[1]) - R_E, math.hypot(s[2], s[3])
+    return coast_to_apogee([0.0, R_E + h], [v * math.cos(g), v * math.sin(g)])
 
 
 @pytest.mark.parametrize(("h", "v", "gamma_deg"),
