@@ -25,7 +25,7 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
 	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser live-runtime test-pages serve-student pdf \
-	pdf-student test-pdf
+	pdf-student test-pdf FORCE
 
 # The venv's own pip installs the whole lock (its new pip among it) as it is, --no-deps: the
 # lock is the complete closure, markers for every platform. Then rocketlib itself, whose
@@ -39,8 +39,25 @@ $(STAMP): pyproject.toml $(LOCK)
 
 # `make book LIVE=0`: the book without its live parts (no live figures, no JupyterLite),
 # built from a copy of _config.yml that sets the Sphinx value live_book to false.
+#
+# Sphinx is asked only when an input changed since the last build of that kind: its own
+# "nothing changed" pass costs some 15 s per edition, and every check target needs the book.
+# The inputs: every file under book/, rocketlib/ and tools/, the configuration and the lock.
+# A file added or removed changes the list in $(BOOK_FILES), itself an input.
 LIVE ?= 1
-book: $(STAMP)
+BOOK_INPUTS := $(sort $(shell find book rocketlib tools -type f -not -path '*/__pycache__/*' \
+	-not -path '*/.ipynb_checkpoints/*') _config.yml _toc.yml pyproject.toml $(LOCK))
+BOOK_FILES := _build/.book-inputs
+BOOK_STAMP := _build/.book-built-live$(LIVE)
+STUDENT_STAMP := _build/.student-built
+book: $(BOOK_STAMP)
+$(BOOK_FILES): FORCE
+	@mkdir -p _build
+	@printf '%s\n' $(BOOK_INPUTS) > $@.new
+	@if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
+FORCE:
+$(BOOK_STAMP): $(STAMP) $(BOOK_INPUTS) $(BOOK_FILES)
+	rm -f _build/.book-built-live*
 ifeq ($(LIVE),0)
 	mkdir -p _build
 	sed 's/^\(    live_book:\) true/\1 false/' _config.yml > _build/config-without-live.yml
@@ -48,10 +65,13 @@ ifeq ($(LIVE),0)
 else
 	$(BIN)/jupyter-book build . --warningiserror --keep-going
 endif
+	touch $@
 
 # The same book with every solution removed (sphinx-exercise's hide_solutions).
-book-student: $(STAMP)
+book-student: $(STUDENT_STAMP)
+$(STUDENT_STAMP): $(BOOK_STAMP)
 	$(BIN)/python tools/student_edition.py $(STUDENT_HTML)
+	touch $@
 
 # In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
 test: $(STAMP) lint prose unit nbval check-book check-student browser
@@ -157,10 +177,12 @@ LIVE_TEST_RUNTIME := .cache/live/test-runtime
 test-live: book unit-pyodide
 	LIVE_ALL=1 $(BIN)/python -m pytest tests/browser/test_live.py
 
-# Every page again: in the dark colour theme (axe-core and screenshots; `make test` checks the
-# light one) and at phone size (390 x 844). `.ci/run` runs it.
+# Every page again: in the dark colour theme (axe-core; `make test` checks the light one) and at
+# phone size (390 x 844), with full-page screenshots of both themes and the phone in
+# _build/screenshots/ to look at. `.ci/run` runs it.
 test-pages: book $(NPM_STAMP)
-	BOOK_THEMES=dark BOOK_PHONE=1 $(BIN)/python -m pytest $(XDIST) tests/browser/test_browser.py \
+	BOOK_THEMES=dark BOOK_PHONE=1 BOOK_SCREENSHOTS=1 $(BIN)/python -m pytest $(XDIST) \
+		tests/browser/test_browser.py \
 		-k "test_page or test_phone_layout"
 
 # The same answers on other CPUs: the unit tests and strict nbval again, once with numpy's SIMD

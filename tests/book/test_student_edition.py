@@ -5,11 +5,18 @@ the sources ({solution} and {solution-start} directives in book/) and in the nor
 (div.solution); their text, where no other part of the book says the same, and the labels
 of everything inside them must not appear in any file under _build/student/, the folder
 that is published: not in a page, not in the search index, not in the decompressed
-objects.inv, not in any asset or notebook. That folder holds only what is served.
+objects.inv, not in any asset or notebook, not in any member of an archive (a wheel, a zip)
+it ships. That folder holds only what is served. A file byte for byte the official Pyodide
+runtime's (its sha256 that of pins.toml or of the verified pyodide-lock.json) is not read:
+those bytes are Pyodide's release, not ours.
 """
 
+import hashlib
+import io
 import json
 import re
+import tomllib
+import zipfile
 import zlib
 from pathlib import Path
 
@@ -25,6 +32,10 @@ STUDENT = PUBLISHED / "html"
 SERVED = {"html", "notebooks"}
 SOLUTION_DIRECTIVE = re.compile(r"^\s*(`{3,}|:{3,})\{solution(-start)?\}", re.MULTILINE)
 MIN_LENGTH = 20  # shorter pieces of text (a number, "Solution") say nothing distinctive
+LIVE = ROOT / "book" / "_ext" / "live"
+LOCK = ROOT / ".cache" / "live" / "core" / "pyodide-lock.json"
+ARCHIVES = (".whl", ".zip")
+NAMED_IN = (".html", ".js", ".inv", ".ipynb", ".txt", ".py", ".json", ".md")
 
 
 def source_text(path):
@@ -50,8 +61,11 @@ def normalized(text):
 
 
 def solution_only_text():
-    """Pieces of solution text in the normal build that nothing else in the book says."""
-    in_solutions, elsewhere = set(), []
+    """Pieces of solution text in the normal build that nothing else in the book says: not
+    another part of a page, and not rocketlib's own source, which the book ships (a solution's
+    code printing a library table's column name gives no answer away)."""
+    in_solutions = set()
+    elsewhere = [normalized(p.read_text()) for p in (ROOT / "rocketlib").rglob("*.py")]
     for page in HTML.rglob("*.html"):
         soup = BeautifulSoup(page.read_text(), "html.parser")
         for solution in soup.select("div.solution"):
@@ -86,6 +100,39 @@ def published_text(path):
     if path.name == "objects.inv":
         return "\n".join(inventory(path))
     return path.read_bytes().decode("utf-8", errors="replace")
+
+
+def official_runtime():
+    """The sha256 of every file of Pyodide's own release: its core files, as pins.toml pins
+    them, and its packages, as the official pyodide-lock.json lists them (that lock read only
+    when its own sha256 is the pinned one). Empty without the verified cache."""
+    pins = tomllib.loads((LIVE / "pins.toml").read_text())["pyodide"]["files"]
+    digests = set(pins.values())
+    if LOCK.is_file() and hashlib.sha256(LOCK.read_bytes()).hexdigest() == pins[LOCK.name]:
+        digests |= {p["sha256"] for p in json.loads(LOCK.read_text())["packages"].values()}
+    return digests
+
+
+def readable(path, official):
+    """(name, text) of each thing a reader can read in a published file: the file itself, or
+    every member of an archive (nested archives opened too); nothing of an official file."""
+    data = path.read_bytes()
+    if hashlib.sha256(data).hexdigest() in official:
+        return
+    yield from _readable(str(path.relative_to(PUBLISHED)), path.suffix, data, path)
+
+
+def _readable(name, suffix, data, path=None):
+    if suffix in ARCHIVES:
+        with zipfile.ZipFile(io.BytesIO(data)) as archive:
+            for member in archive.infolist():
+                if not member.is_dir():
+                    yield from _readable(f"{name}!{member.filename}",
+                                         Path(member.filename).suffix, archive.read(member))
+    elif path is not None:
+        yield name, published_text(path)
+    else:
+        yield name, data.decode("utf-8", errors="replace")
 
 
 @pytest.fixture(scope="module")
@@ -123,18 +170,23 @@ def test_student_edition_has_no_solution(sources):
     files = sorted(p for p in PUBLISHED.rglob("*") if p.is_file())
     assert STUDENT / "searchindex.js" in files and STUDENT / "objects.inv" in files
     labels = sorted(labels_in_solutions())
+    official = official_runtime()
+    read = []
     for path in files:
-        text = published_text(path)
-        if path.suffix == ".html":
-            soup = BeautifulSoup(text, "html.parser")
-            assert not soup.select("div.solution"), path
-            text = soup.get_text(" ") + " " + " ".join(
-                e["id"] for e in soup.find_all(id=True))
-        text = normalized(text)
-        leaked = [piece for piece in pieces if piece in text]
-        assert not leaked, f"{path.relative_to(PUBLISHED)} shows solution text"
-        if path.suffix in (".html", ".js", ".inv", ".ipynb", ".txt"):
-            # the plain substring test first: the regex alone costs a minute over the runtime
-            named = [label for label in labels if label in text and re.search(
-                rf"(?<![\w-]){re.escape(label)}(?![\w-])", text)]
-            assert not named, f"{path.relative_to(PUBLISHED)} names a solution's label"
+        for name, text in readable(path, official):
+            read.append(name)
+            if name.endswith(".html"):
+                soup = BeautifulSoup(text, "html.parser")
+                assert not soup.select("div.solution"), name
+                text = soup.get_text(" ") + " " + " ".join(
+                    e["id"] for e in soup.find_all(id=True))
+            text = normalized(text)
+            leaked = [piece for piece in pieces if piece in text]
+            assert not leaked, f"{name} shows solution text"
+            if name.endswith(NAMED_IN) or name.endswith("objects.inv"):
+                # the plain substring test first: the regex alone costs a minute over the runtime
+                named = [label for label in labels if label in text and re.search(
+                    rf"(?<![\w-]){re.escape(label)}(?![\w-])", text)]
+                assert not named, f"{name} names a solution's label"
+    # the scan read the student wheel's code (a member of an archive), not its zipped bytes
+    assert any("rocketlib/exercises/catalogue.py" in name for name in read)
