@@ -109,10 +109,7 @@ def _removed_cells(path):
 
 
 # Pages whose removed cells still compute, each with why it is not changed here.
-REMOVED_CELLS_STILL_COMPUTE = {
-    "to_orbit": "rewritten on its own branch (the capstone, issue 17): its budget and verdict "
-                "cells move there",
-}
+REMOVED_CELLS_STILL_COMPUTE = {}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
