@@ -20,16 +20,13 @@ OBJECTIVES_LEAD = "After this page you can"
 CLOSING = ("Problem-solving strategy", "Units and dimensions", "Key equations")
 CHECK_YOURSELF = "Check yourself"
 
-CHANGED_ELSEWHERE = pytest.mark.xfail(
-    reason="rewritten by another change, which brings it to the page pattern", strict=True)
-
 PAGES = [
     "13_2_equations_of_motion",
     "13_3_thrust_equation",
     "13_4_rocket_performance",
     "13_5_restricted_staging",
     "13_6_optimal_staging",
-    pytest.param("to_orbit", marks=CHANGED_ELSEWHERE),
+    "to_orbit",
 ]
 
 # an admonition opens with a colon or backtick fence: :::{admonition} Title
