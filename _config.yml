@@ -46,6 +46,7 @@ sphinx:
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)
     no_thebe: book/_ext/patches  # Jupyter Book always loads sphinx-thebe: its files and Binder config left out
+    toc_toggle_names: book/_ext/patches  # the sidebar's show/hide toggles named, for screen readers
   recursive_update: true  # merge the dicts below into Jupyter Book's (html_theme_options)
   config:
     # The live parts (book/_ext/live): Figs 13.3, 13.4 and 13.8 run in the reader's browser,
@@ -90,8 +91,8 @@ sphinx:
     nb_ipywidgets_js: {}
     # A markdown output (a results table) is rendered with tables, math and roles.
     nb_render_markdown_format: myst
-    # API page (book/api.md): numpydoc docstrings, in the order of rocketlib.__all__, types in
-    # the descriptions (short signatures), members listed in the page's contents by own name
+    # API pages (book/api.md, book/api/): numpydoc docstrings, in the order of the source, types
+    # in the descriptions (short signatures), members listed in the page's contents by own name
     napoleon_google_docstring: false
     autodoc_member_order: bysource
     autodoc_typehints: description

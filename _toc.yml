@@ -22,5 +22,17 @@ parts:
   - caption: Reference
     chapters:
       - file: book/api
+        sections:
+          - file: book/api/trajectory
+          - file: book/api/thrust
+          - file: book/api/performance
+          - file: book/api/staging
+          - file: book/api/orbit
+          - file: book/api/atmosphere
+          - file: book/api/examples
+          - file: book/api/figures
+          - file: book/api/widgets
+          - file: book/api/exercises
+          - file: book/api/book
       - file: book/execution_status
       - file: book/notices
