@@ -18,17 +18,29 @@ Every exercise has an id, a one-line title, the question, and one or more
 ``list_exercises(section="13.4")`` shows the ids and titles of a section, and
 ``print(EXERCISES["P13.4"])`` the question.
 
+Most exercises have per-student variants: their data are
+:class:`~rocketlib.exercises.variants.Parameter` objects, and a seed made from a
+course key, the student's id and the exercise id picks the numbers::
+
+    seed = seed_for(course_key="...", student_id="s1234567", exercise_id="P13.3")
+    EXERCISES["P13.3"].statement(seed)     # the student's question
+    check("P13.3", 2500, seed=seed)        # graded against that variant
+
+Without a seed, everything is the book's own variant.
+
 The package has three layers: :mod:`~rocketlib.exercises.model` (parts, exercises,
 verdicts, units), :mod:`~rocketlib.exercises.registry` (the ``@exercise``
-decorator and :data:`EXERCISES`) and :mod:`~rocketlib.exercises.checker`
-(:func:`check`); the exercises themselves are written once each, in
+decorator, :data:`EXERCISES` and :func:`variant`) and :mod:`~rocketlib.exercises.checker`
+(:func:`check`), with :mod:`~rocketlib.exercises.variants` (parameters, seeds and
+the draw) beneath them; the exercises themselves are written once each, in
 :mod:`~rocketlib.exercises.catalogue`.
 """
 
 from rocketlib.exercises import catalogue as _catalogue  # noqa: F401  (registers the exercises)
 from rocketlib.exercises.checker import check
 from rocketlib.exercises.model import UNITS, CheckResult, Exercise, ExerciseList, Part, PartCheck
-from rocketlib.exercises.registry import EXERCISES, exercise, list_exercises
+from rocketlib.exercises.registry import EXERCISES, exercise, list_exercises, variant
+from rocketlib.exercises.variants import Parameter, Variant, seed_for
 
 __all__ = [
     "EXERCISES",
@@ -36,10 +48,14 @@ __all__ = [
     "CheckResult",
     "Exercise",
     "ExerciseList",
+    "Parameter",
     "Part",
     "PartCheck",
+    "Variant",
     "check",
     "exercise",
     "list_exercises",
+    "seed_for",
+    "variant",
 ]
 

@@ -16,6 +16,7 @@ from rocketlib._validation import require_real
 from rocketlib.constants import G0
 from rocketlib.exercises.model import UNITS, CheckResult, PartCheck
 from rocketlib.exercises.registry import EXERCISES, solution
+from rocketlib.exercises.variants import require_seed
 
 __all__ = ["check"]
 
@@ -129,7 +130,7 @@ def _pair(name, item):
     return require_real(name, value), item_unit
 
 
-def check(exercise_id, answer, unit=None):
+def check(exercise_id, answer, unit=None, *, seed=None):
     """Check an answer to an exercise without revealing the expected value.
 
     Parameters
@@ -145,6 +146,9 @@ def check(exercise_id, answer, unit=None):
         The unit of a number given alone, one of :data:`~rocketlib.exercises.UNITS`;
         default: the part's own SI unit (see ``EXERCISES[exercise_id].parts``).
         Not allowed with a dict or a pair (they carry their own units).
+    seed : int, optional
+        The seed of the student's variant (see :func:`~rocketlib.exercises.seed_for`);
+        default the book's own values, the statement the book prints.
 
     Returns
     -------
@@ -159,7 +163,7 @@ def check(exercise_id, answer, unit=None):
     ------
     ValueError
         For an unknown exercise id, part name or unit, a number for a
-        multi-part exercise, or an answer that is not a finite number.
+        multi-part exercise, an answer that is not a finite number, or a bad seed.
 
     Examples
     --------
@@ -174,6 +178,7 @@ def check(exercise_id, answer, unit=None):
             f"exercise_id must be one of {', '.join(EXERCISES)}, got {exercise_id!r}"
         )
     exercise = EXERCISES[exercise_id]
+    require_seed(seed)
     if isinstance(answer, Mapping):
         if unit is not None:
             raise ValueError(
@@ -209,7 +214,7 @@ def check(exercise_id, answer, unit=None):
                 _unit_size(unit)
             given = {exercise.parts[0].name: (require_real("answer", answer), unit)}
 
-    expected = solution(exercise_id)
+    expected = solution(exercise_id, seed)
     verdicts = tuple(
         _judge(part, expected[part.name], *given[part.name])
         for part in exercise.parts

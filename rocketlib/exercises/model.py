@@ -7,10 +7,12 @@ the exercises and the checker (:mod:`rocketlib.exercises.checker`) grades answer
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from rocketlib.constants import ATM
+from rocketlib.exercises.variants import Parameter, Variant, draw_variant, render
 
 __all__ = ["UNITS", "CheckResult", "Exercise", "ExerciseList", "Part", "PartCheck"]
 
@@ -144,13 +146,24 @@ class Exercise:
     title : str
         One line saying what it asks.
     question : str
-        The question, with all its data.
+        The question, with all its data: the default variant's (the book's) text.
     parts : tuple of Part
         The numbers it asks for, in order.
     printed : str or None
         The chapter's printed answer (chapter problems only).
     figure : str or None
         The interactive figure it is worked with, e.g. ``"Fig. 13.3"``.
+    parameters : tuple of Parameter
+        The inputs that vary from student to student (empty: one fixed statement).
+    template : str or None
+        The question with a ``{name}`` placeholder per parameter (None without
+        parameters); :meth:`statement` fills it.
+    answer_range : Mapping[str, tuple of float]
+        Part name -> (low, high), the range every variant's answer lies in, in the
+        part's SI unit (empty without parameters).
+    valid : callable or None
+        ``valid(values) -> bool``, the constraints between parameters that a
+        drawn variant must meet (None: none).
     """
 
     id: str
@@ -160,11 +173,54 @@ class Exercise:
     parts: tuple[Part, ...]
     printed: str | None = None
     figure: str | None = None
+    # Not in the repr: the book's pages show an exercise, and their stored outputs keep
+    # the repr of the fields above.
+    parameters: tuple[Parameter, ...] = field(default=(), repr=False)
+    template: str | None = field(default=None, repr=False)
+    answer_range: Mapping[str, tuple[float, float]] = field(
+        default_factory=lambda: MappingProxyType({}), repr=False)
+    valid: Callable[[dict], bool] | None = field(default=None, repr=False, compare=False)
 
     @property
     def part_names(self) -> tuple[str, ...]:
         """The names of the parts, in order."""
         return tuple(p.name for p in self.parts)
+
+    def variant(self, seed=None) -> Variant:
+        """The values of one variant of this exercise (see :func:`rocketlib.exercises.variant`).
+
+        Parameters
+        ----------
+        seed : int, optional
+            From :func:`~rocketlib.exercises.seed_for`; default the book's values.
+
+        Returns
+        -------
+        Variant
+            The exercise id, the seed and the parameter values, each in its
+            parameter's unit (none for an exercise without parameters).
+        """
+        return draw_variant(self.parameters, exercise_id=self.id, seed=seed, valid=self.valid)
+
+    def statement(self, seed=None) -> str:
+        """The question of one variant, as the student reads it.
+
+        Parameters
+        ----------
+        seed : int, optional
+            From :func:`~rocketlib.exercises.seed_for`; default the book's values,
+            which give :attr:`question`.
+
+        Returns
+        -------
+        str
+            The question with the variant's values, each at its parameter's
+            decimals (an exercise without parameters has only :attr:`question`).
+        """
+        if not self.parameters:
+            self.variant(seed)  # checks the seed
+            return self.question
+        return render(self.template, self.parameters, self.variant(seed).values)
 
     def self_check_markdown(self) -> str:
         """How to check an answer to this exercise, as Markdown (no answer in it)."""
