@@ -26,6 +26,7 @@ from rocketlib.examples import (
 )
 from rocketlib.exercises.model import Part
 from rocketlib.exercises.registry import exercise
+from rocketlib.exercises.variants import Parameter
 from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
@@ -54,6 +55,14 @@ from rocketlib.trajectory import (
 _EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
 
 
+def _around(name, default, *, spread, unit, decimals):
+    """A parameter drawn within ``spread`` (0.2: +-20 %) of a value of rocketlib.examples."""
+    scale = 10**decimals
+    return Parameter(name, default=default, low=math.floor(default * (1 - spread) * scale) / scale,
+                     high=math.ceil(default * (1 + spread) * scale) / scale, unit=unit,
+                     decimals=decimals)
+
+
 # ---------------------------------------------------------------------------------------------
 # Section 13.2
 # ---------------------------------------------------------------------------------------------
@@ -63,13 +72,21 @@ _EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
     section="13.2",
     title="How fast the flight path turns over at a given state",
     question=(
-        "A vehicle climbs at 250 m/s with a flight-path angle of 80 deg at 5 km altitude. "
-        "What is dgamma/dt, in deg/s (Eq. 13.7, g from Eq. 1.36)?"
+        "A vehicle climbs at {speed} m/s with a flight-path angle of {gamma_deg} deg at "
+        "{altitude_km} km altitude. What is dgamma/dt, in deg/s (Eq. 13.7, g from Eq. 1.36)?"
     ),
     parts=(Part("gamma_rate", "rate of change of the flight-path angle", "deg/s"),),
+    parameters=(
+        Parameter("speed", default=250, low=150, high=600, unit="m/s", decimals=0),
+        Parameter("gamma_deg", default=80, low=30, high=89, unit="deg", decimals=0),
+        Parameter("altitude_km", default=5, low=1, high=30, unit="km", decimals=0),
+    ),
+    # below orbital speed gravity turns the path down: at most g/v = 3.7 deg/s at 150 m/s
+    answer_range={"gamma_rate": (-4.0, 0.0)},
 )
-def _e13_2_1():
-    return {"gamma_rate": flight_path_angle_rate(250.0, gamma_deg=80.0, altitude=5e3)}
+def _e13_2_1(*, speed, gamma_deg, altitude_km):
+    return {"gamma_rate": flight_path_angle_rate(speed, gamma_deg=gamma_deg,
+                                                 altitude=altitude_km * 1e3)}
 
 
 @exercise(
@@ -92,16 +109,25 @@ def _e13_2_2():
     section="13.2",
     title="The speed that gives a prescribed turning rate",
     question=(
-        "At 50 km altitude and a flight-path angle of 30 deg, at what speed does the path "
-        "turn down at 0.1 deg/s (dgamma/dt = -0.1 deg/s)?"
+        "At {altitude_km} km altitude and a flight-path angle of {gamma_deg} deg, at what "
+        "speed does the path turn down at {rate} deg/s (dgamma/dt = -{rate} deg/s)?"
     ),
     parts=(Part("speed", "speed", "m/s"),),
+    parameters=(
+        Parameter("altitude_km", default=50, low=20, high=100, unit="km", decimals=0),
+        Parameter("gamma_deg", default=30, low=10, high=60, unit="deg", decimals=0),
+        Parameter("rate", default=0.1, low=0.1, high=0.5, unit="deg/s", decimals=1),
+    ),
+    # between a slow climb and the circular speed (7.9 km/s at the ground)
+    answer_range={"speed": (300.0, 7.9e3)},
 )
-def _e13_2_3():
-    def excess(v):
-        return flight_path_angle_rate(v, gamma_deg=30.0, altitude=50e3) + 0.1
+def _e13_2_3(*, altitude_km, gamma_deg, rate):
+    h = altitude_km * 1e3
 
-    return {"speed": brentq(excess, 1.0, math.sqrt(gravity(50e3) * (R_EARTH + 50e3)))}
+    def excess(v):
+        return flight_path_angle_rate(v, gamma_deg=gamma_deg, altitude=h) + rate
+
+    return {"speed": brentq(excess, 1.0, math.sqrt(gravity(h) * (R_EARTH + h)))}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -113,9 +139,9 @@ def _e13_2_3():
     section="13.3",
     title="Effective exhaust velocity at sea level and in vacuum",
     question=(
-        "An engine ejects 250 kg/s at 2800 m/s relative to the nozzle, whose exit (area "
-        "1.2 m^2) is at 70 kPa. Find the effective exhaust velocity (a) at sea level "
-        "(101.325 kPa) and (b) in vacuum."
+        "An engine ejects {mdot} kg/s at {c_a} m/s relative to the nozzle, whose exit (area "
+        "{exit_area} m^2) is at {p_e_kpa} kPa. Find the effective exhaust velocity (a) at sea "
+        "level (101.325 kPa) and (b) in vacuum."
     ),
     parts=(
         Part("c_sea_level", "effective exhaust velocity at sea level", "m/s", rel_tol=0.005,
@@ -123,11 +149,20 @@ def _e13_2_3():
         Part("c_vacuum", "effective exhaust velocity in vacuum", "m/s", rel_tol=0.005,
              kind="exhaust velocity"),
     ),
+    parameters=(
+        Parameter("mdot", default=250, low=150, high=400, unit="kg/s", decimals=0),
+        Parameter("c_a", default=2800, low=2200, high=3500, unit="m/s", decimals=0),
+        Parameter("exit_area", default=1.2, low=0.6, high=1.6, unit="m^2", decimals=1),
+        Parameter("p_e_kpa", default=70, low=40, high=100, unit="kPa", decimals=0),
+    ),
+    # c_a - (101.325 - 40) kPa 1.6 m^2 / 150 kg/s > 1500 m/s; c_a + 100 kPa 1.6 m^2 / 150 kg/s
+    answer_range={"c_sea_level": (1.5e3, 4e3), "c_vacuum": (2.2e3, 4.6e3)},
 )
-def _e13_3_1():
+def _e13_3_1(*, mdot, c_a, exit_area, p_e_kpa):
+    engine = dict(c_a=c_a, p_e=p_e_kpa * 1e3, A_e=exit_area)
     return {
-        "c_sea_level": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=ATM, A_e=1.2),
-        "c_vacuum": effective_exhaust_velocity(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2),
+        "c_sea_level": effective_exhaust_velocity(mdot, p_a=ATM, **engine),
+        "c_vacuum": effective_exhaust_velocity(mdot, p_a=0.0, **engine),
     }
 
 
@@ -136,16 +171,25 @@ def _e13_3_1():
     section="13.3",
     title="Specific impulse from thrust and flow, and the burn time",
     question=(
-        "An engine gives 1.8 MN of thrust while consuming 540 kg/s of propellant. Find "
-        "(a) its specific impulse and (b) how long it can fire on 97.2 t of propellant."
+        "An engine gives {thrust_mn} MN of thrust while consuming {mdot} kg/s of propellant. "
+        "Find (a) its specific impulse and (b) how long it can fire on {propellant_t} t of "
+        "propellant."
     ),
     parts=(
         Part("isp", "specific impulse", "s", rel_tol=0.005, kind="specific impulse"),
         Part("burn_time", "burn time", "s", rel_tol=0.005),
     ),
+    parameters=(
+        Parameter("thrust_mn", default=1.8, low=1.0, high=3.0, unit="MN", decimals=1),
+        Parameter("mdot", default=540, low=300, high=1200, unit="kg/s", decimals=0),
+        Parameter("propellant_t", default=97.2, low=50.0, high=200.0, unit="t", decimals=1),
+    ),
+    # a chemical engine (Isp 250 to 450 s)
+    valid=lambda v: 250 <= v["thrust_mn"] * 1e6 / (v["mdot"] * G0) <= 450,
+    answer_range={"isp": (250.0, 450.0), "burn_time": (40.0, 700.0)},
 )
-def _e13_3_2():
-    return {"isp": specific_impulse(1.8e6, 540.0), "burn_time": 97.2e3 / 540.0}
+def _e13_3_2(*, thrust_mn, mdot, propellant_t):
+    return {"isp": specific_impulse(thrust_mn * 1e6, mdot), "burn_time": propellant_t * 1e3 / mdot}
 
 
 @exercise(
@@ -172,19 +216,37 @@ def _e13_3_3():
     section="13.4",
     title="Two-stage sounding rocket with a coast between the stages (our data)",
     question=(
-        "A two-stage solid sounding rocket flies straight up. Stage 1: 450 kg of propellant, "
-        "150 kg empty, Isp 230 s, burning 30 kg/s. Stage 2: 100 kg of propellant, 50 kg "
-        "empty, Isp 240 s, burning 5 kg/s. The payload is 100 kg. Stage 1 is dropped at its "
-        "burnout and stage 2 ignites 3 s later. With no drag and g = g0 throughout, find (a) "
-        "the speed at second-stage burnout and (b) the greatest height reached."
+        "A two-stage solid sounding rocket flies straight up. Stage 1: {propellant_1} kg of "
+        "propellant, {empty_1} kg empty, Isp {isp_1} s, burning {mdot_1} kg/s. Stage 2: "
+        "{propellant_2} kg of propellant, {empty_2} kg empty, Isp {isp_2} s, burning {mdot_2} "
+        "kg/s. The payload is {payload} kg. Stage 1 is dropped at its burnout and stage 2 "
+        "ignites {coast} s later. With no drag and g = g0 throughout, find (a) the speed at "
+        "second-stage burnout and (b) the greatest height reached."
     ),
     parts=(
         Part("burnout_speed", "speed at second-stage burnout", "m/s"),
         Part("max_altitude", "maximum altitude", "m"),
     ),
+    parameters=(
+        *(parameter for i, stage in enumerate(PROBLEM_13_1.stages, start=1) for parameter in (
+            _around(f"propellant_{i}", stage.propellant_mass, spread=0.2, unit="kg", decimals=0),
+            _around(f"empty_{i}", stage.empty_mass, spread=0.2, unit="kg", decimals=0),
+            _around(f"isp_{i}", stage.isp, spread=0.1, unit="s", decimals=0),
+            _around(f"mdot_{i}", stage.mdot, spread=0.2, unit="kg/s", decimals=0))),
+        _around("payload", PROBLEM_13_1.payload_mass, spread=0.2, unit="kg", decimals=0),
+        Parameter("coast", default=PROBLEM_13_1.coast_times[0], low=0, high=10, unit="s",
+                  decimals=0),
+    ),
+    # a small sounding rocket: a few km/s, and tens to hundreds of km up
+    answer_range={"burnout_speed": (1e3, 4e3), "max_altitude": (50e3, 800e3)},
 )
-def _p13_1():
-    r = staged_sounding_rocket(**PROBLEM_13_1.staged_sounding_rocket_inputs())
+def _p13_1(*, payload, coast, **stage_data):
+    stages = tuple(
+        dataclasses.replace(stage, propellant_mass=stage_data[f"propellant_{i}"],
+                            empty_mass=stage_data[f"empty_{i}"], isp=stage_data[f"isp_{i}"],
+                            mdot=stage_data[f"mdot_{i}"])
+        for i, stage in enumerate(PROBLEM_13_1.stages, start=1))
+    r = staged_sounding_rocket(stages, payload_mass=payload, coast_times=(coast,))
     return {"burnout_speed": r.burnout_speeds[1], "max_altitude": r.max_altitude}
 
 
@@ -193,19 +255,42 @@ def _p13_1():
     section="13.4",
     title="Payload of a two-stage launcher to a 300 km orbit from Kennedy Space Center",
     question=(
-        "Stage 1 is a pair of solid boosters, each of 525,000 kg of which 450,000 kg is "
-        "propellant, Isp 290 s. Stage 2 has two liquid engines, Isp 450 s, with 600,000 kg of "
-        "propellant and a dry mass of 30,000 kg. Launched due east from Kennedy Space Center "
+        "Stage 1 is a pair of solid boosters, each of {booster_mass:,} kg of which "
+        "{booster_propellant:,} kg is propellant, Isp {isp_1} s. Stage 2 has two liquid engines, "
+        "Isp {isp_2} s, with {propellant_2:,} kg of propellant and a dry mass of {dry_2:,} kg. "
+        "Launched due east from Kennedy Space Center "
         "(latitude 28.5 deg) into a 300 km circular orbit, with 2 km/s of drag and gravity "
         "losses, how much payload does it carry? Take mu = 398,600 km^3/s^2, R_E = 6378 km, "
         "omega_E = 7.2921e-5 rad/s, and let the stages fire one after the other."
     ),
     parts=(Part("payload_mass", "payload mass", "kg"),),
     printed="114,000 kg",
+    parameters=(
+        _around("booster_mass", (PROBLEM_13_2.stages[0].propellant_mass
+                                 + PROBLEM_13_2.stages[0].empty_mass) / 2,
+                spread=0.1, unit="kg", decimals=0),
+        _around("booster_propellant", PROBLEM_13_2.stages[0].propellant_mass / 2, spread=0.1,
+                unit="kg", decimals=0),
+        _around("isp_1", PROBLEM_13_2.stages[0].isp, spread=0.05, unit="s", decimals=0),
+        _around("isp_2", PROBLEM_13_2.stages[1].isp, spread=0.03, unit="s", decimals=0),
+        _around("propellant_2", PROBLEM_13_2.stages[1].propellant_mass, spread=0.1, unit="kg",
+                decimals=0),
+        _around("dry_2", PROBLEM_13_2.stages[1].empty_mass, spread=0.2, unit="kg", decimals=0),
+    ),
+    # boosters whose casing is 10 to 20 % of their mass (the problem's: 14 %)
+    valid=lambda v: 0.10 <= 1 - v["booster_propellant"] / v["booster_mass"] <= 0.20,
+    # from a few per cent of the liftoff mass (2.2 million kg) down to nearly nothing
+    answer_range={"payload_mass": (10e3, 250e3)},
 )
-def _p13_2():
+def _p13_2(*, booster_mass, booster_propellant, isp_1, isp_2, propellant_2, dry_2):
+    first, second = PROBLEM_13_2.stages
+    stages = (
+        dataclasses.replace(first, propellant_mass=2 * booster_propellant,
+                            empty_mass=2 * (booster_mass - booster_propellant), isp=isp_1),
+        dataclasses.replace(second, propellant_mass=propellant_2, empty_mass=dry_2, isp=isp_2),
+    )
     dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs())
-    return {"payload_mass": payload_for_delta_v(dv, PROBLEM_13_2.stages)}
+    return {"payload_mass": payload_for_delta_v(dv, stages)}
 
 
 @exercise(
@@ -213,20 +298,26 @@ def _p13_2():
     section="13.4",
     title="Propellant fraction and burn time of an upper stage",
     question=(
-        "An upper stage with Isp = 320 s must add 3.2 km/s in field-free space. Its "
-        "thrust-to-weight ratio at ignition (weight m0 g0) is 0.8. Find (a) the fraction of "
-        "its initial mass that is propellant and (b) its burn time."
+        "An upper stage with Isp = {isp} s must add {delta_v_kms} km/s in field-free space. "
+        "Its thrust-to-weight ratio at ignition (weight m0 g0) is {thrust_to_weight}. Find (a) "
+        "the fraction of its initial mass that is propellant and (b) its burn time."
     ),
     parts=(
         Part("propellant_fraction", "propellant fraction", rel_tol=0.005),
         Part("burn_time", "burn time", "s"),
     ),
+    parameters=(
+        Parameter("isp", default=320, low=280, high=460, unit="s", decimals=0),
+        Parameter("delta_v_kms", default=3.2, low=2.0, high=4.5, unit="km/s", decimals=1),
+        Parameter("thrust_to_weight", default=0.8, low=0.5, high=1.5, unit="", decimals=1),
+    ),
+    answer_range={"propellant_fraction": (0.3, 0.85), "burn_time": (60.0, 1000.0)},
 )
-def _e13_4_1():
-    fraction = propellant_fraction(3.2e3, 320.0)  # Eq. (13.30)
+def _e13_4_1(*, isp, delta_v_kms, thrust_to_weight):
+    fraction = propellant_fraction(delta_v_kms * 1e3, isp)  # Eq. (13.30)
     n = 1 / (1 - fraction)  # Eq. (13.29)
     return {"propellant_fraction": fraction,
-            "burn_time": burn_time(320.0, mass_ratio=n, thrust_to_weight=0.8)}
+            "burn_time": burn_time(isp, mass_ratio=n, thrust_to_weight=thrust_to_weight)}
 
 
 @exercise(
@@ -251,13 +342,26 @@ def _e13_4_2():
     title="Burnout altitude change for a 0.01 deg change of pitchover angle",
     question=(
         "For the vehicle of Example 13.3, by how much does the burnout altitude change when "
-        "gamma_0 is lowered from 89.85 deg to 89.84 deg? (Give a loss as a negative number.)"
+        "gamma_0 is lowered from {gamma_from_deg} deg to {gamma_to_deg} deg? (Give a loss as a "
+        "negative number.)"
     ),
     parts=(Part("altitude_change", "change of burnout altitude", "m", rel_tol=0.02),),
+    # Two decimals keep it to 21 pairs of angles (each two flights): the whole set is cheap.
+    # From 89.82 deg up the vehicle still climbs at burnout.
+    parameters=(
+        Parameter("gamma_from_deg", default=EXAMPLE_13_3.pitchover_angle_deg, low=89.83,
+                  high=89.90, unit="deg", decimals=2),
+        Parameter("gamma_to_deg", default=89.84, low=89.82, high=89.89, unit="deg",
+                  decimals=2),
+    ),
+    # lowered by 0.01 to 0.03 deg
+    valid=lambda v: 1 <= round(100 * (v["gamma_from_deg"] - v["gamma_to_deg"])) <= 3,
+    # each 0.01 deg less costs some 15 to 17 km here (Fig. 13.3)
+    answer_range={"altitude_change": (-60e3, -10e3)},
 )
-def _e13_4_3():
-    before = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.85)
-    after = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.84)
+def _e13_4_3(*, gamma_from_deg, gamma_to_deg):
+    before = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=gamma_from_deg)
+    after = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=gamma_to_deg)
     return {"altitude_change": after.burnout_altitude - before.burnout_altitude}
 
 
@@ -311,16 +415,27 @@ def _e13_4_5():
     section="13.5",
     title="Empty mass of a reusable LEO-to-GEO tug",
     question=(
-        "A tug based in low earth orbit is refuelled before each trip, takes a 3500 kg payload "
-        "to geostationary orbit, leaves it there and returns. Each leg needs 4.22 km/s; "
-        "Isp = 450 s; the outbound leg burns four times the propellant of the return leg. "
-        "Find the tug's empty mass."
+        "A tug based in low earth orbit is refuelled before each trip, takes a {payload} kg "
+        "payload to geostationary orbit, leaves it there and returns. Each leg needs "
+        "{delta_v_kms} km/s; Isp = {isp} s; the outbound leg burns four times the propellant of "
+        "the return leg. Find the tug's empty mass."
     ),
     parts=(Part("empty_mass", "empty mass of the tug", "kg"),),
     printed="2733 kg",
+    parameters=(
+        _around("payload", PROBLEM_13_3.payload_mass, spread=0.3, unit="kg", decimals=0),
+        _around("delta_v_kms", PROBLEM_13_3.delta_v_out / 1e3, spread=0.05, unit="km/s",
+                decimals=2),
+        Parameter("isp", default=PROBLEM_13_3.isp, low=420, high=465, unit="s", decimals=0),
+    ),
+    # the tug stays lighter than twice its payload: its empty mass is fixed by the four-to-one split
+    answer_range={"empty_mass": (500.0, 8000.0)},
 )
-def _p13_3():
-    return {"empty_mass": round_trip_vehicle(**PROBLEM_13_3.round_trip_inputs()).empty_mass}
+def _p13_3(*, payload, delta_v_kms, isp):
+    # the statement's legs are equal (Problem 13.3's are): one speed for both
+    inputs = dict(PROBLEM_13_3.round_trip_inputs(), payload_mass=payload, isp=isp,
+                  delta_v_out=delta_v_kms * 1e3, delta_v_back=delta_v_kms * 1e3)
+    return {"empty_mass": round_trip_vehicle(**inputs).empty_mass}
 
 
 @exercise(
@@ -328,8 +443,9 @@ def _p13_3():
     section="13.5",
     title="Three similar stages: mass ratio, delta-v and every stage mass",
     question=(
-        "Three similar stages (same Isp = 310 s, structural ratio and payload ratio) make up "
-        "a 150,000 kg vehicle with 20,000 kg of empty mass in all and a 10,000 kg payload. "
+        "Three similar stages (same Isp = {isp} s, structural ratio and payload ratio) make up "
+        "a {total_mass:,} kg vehicle with {empty_mass:,} kg of empty mass in all and a "
+        "{payload_mass:,} kg payload. "
         "Find (a) the common mass ratio n and the total delta-v, (b) the propellant mass, "
         "(c) the empty mass and (d) the initial mass m0 of each stage."
     ),
@@ -341,9 +457,23 @@ def _p13_3():
         *(Part(f"m0_{i}", f"initial mass of stage {i}", "kg") for i in (1, 2, 3)),
     ),
     printed="n = 2.04, delta-v = 6.50 km/s",
+    parameters=(
+        _around("isp", PROBLEM_13_4.isp, spread=0.15, unit="s", decimals=0),
+        _around("total_mass", PROBLEM_13_4.total_mass, spread=0.2, unit="kg", decimals=0),
+        _around("empty_mass", PROBLEM_13_4.empty_mass, spread=0.2, unit="kg", decimals=0),
+        _around("payload_mass", PROBLEM_13_4.payload_mass, spread=0.2, unit="kg", decimals=0),
+    ),
+    answer_range={
+        "n": (1.5, 3.0), "delta_v": (3e3, 10e3),
+        **{f"m_p{i}": (1e3, 150e3) for i in (1, 2, 3)},
+        **{f"m_E{i}": (100.0, 30e3) for i in (1, 2, 3)},
+        **{f"m0_{i}": (10e3, 200e3) for i in (1, 2, 3)},
+    },
 )
-def _p13_4():
-    r = restricted_staging(**PROBLEM_13_4.restricted_staging_inputs())
+def _p13_4(*, isp, total_mass, empty_mass, payload_mass):
+    vehicle = dataclasses.replace(PROBLEM_13_4, isp=isp, total_mass=total_mass,
+                                  empty_mass=empty_mass, payload_mass=payload_mass)
+    r = restricted_staging(**vehicle.restricted_staging_inputs())
     answers = {"n": r.mass_ratio, "delta_v": r.burnout_velocity}
     for i in range(3):
         answers[f"m_p{i + 1}"] = r.propellant_masses[i]
@@ -357,15 +487,23 @@ def _p13_4():
     section="13.5",
     title="When another similar stage stops paying",
     question=(
-        "Similar stages have Isp = 300 s and structural ratio 0.10; the payload fraction is "
-        "0.02. What is the smallest number of stages N for which adding a stage raises the "
-        "burnout speed by less than 1 %?"
+        "Similar stages have Isp = {isp} s and structural ratio {structural_ratio}; the payload "
+        "fraction is {payload_fraction}. What is the smallest number of stages N for which "
+        "adding a stage raises the burnout speed by less than 1 %?"
     ),
     parts=(Part("n_stages", "number of stages", integer=True),),
+    parameters=(
+        Parameter("isp", default=300, low=250, high=460, unit="s", decimals=0),
+        Parameter("structural_ratio", default=0.10, low=0.05, high=0.20, unit="", decimals=2),
+        Parameter("payload_fraction", default=0.02, low=0.01, high=0.10, unit="",
+                  decimals=2),
+    ),
+    answer_range={"n_stages": (2.0, 12.0)},
 )
-def _e13_5_1():
+def _e13_5_1(*, isp, structural_ratio, payload_fraction):
     def speed(n):
-        return restricted_staging(n, isp=300.0, structural_ratio=0.10, payload_fraction=0.02,
+        return restricted_staging(n, isp=isp, structural_ratio=structural_ratio,
+                                  payload_fraction=payload_fraction,
                                   payload_mass=1.0).burnout_velocity
 
     n = 1
@@ -379,17 +517,27 @@ def _e13_5_1():
     section="13.5",
     title="The specific impulse that makes single-stage-to-orbit possible",
     question=(
-        "A single stage with structural ratio 0.08 and payload fraction 0.02 must reach "
-        "9.3 km/s (orbit plus losses). What is the smallest specific impulse that does it?"
+        "A single stage with structural ratio {structural_ratio} and payload fraction "
+        "{payload_fraction} must reach {delta_v_kms} km/s (orbit plus losses). What is the "
+        "smallest specific impulse that does it?"
     ),
     parts=(Part("isp", "minimum specific impulse", "s", rel_tol=0.005,
                 kind="specific impulse"),),
+    parameters=(
+        Parameter("structural_ratio", default=0.08, low=0.04, high=0.12, unit="", decimals=2),
+        Parameter("payload_fraction", default=0.02, low=0.01, high=0.04, unit="",
+                  decimals=2),
+        Parameter("delta_v_kms", default=9.3, low=8.8, high=9.8, unit="km/s", decimals=1),
+    ),
+    # more than any chemical engine's 460 s for the heavier stages: the point of the exercise
+    answer_range={"isp": (250.0, 650.0)},
 )
-def _e13_5_2():
+def _e13_5_2(*, structural_ratio, payload_fraction, delta_v_kms):
     # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
-    per_second = restricted_staging(1, isp=1.0, structural_ratio=0.08, payload_fraction=0.02,
+    per_second = restricted_staging(1, isp=1.0, structural_ratio=structural_ratio,
+                                    payload_fraction=payload_fraction,
                                     payload_mass=1.0).burnout_velocity
-    return {"isp": 9.3e3 / per_second}
+    return {"isp": delta_v_kms * 1e3 / per_second}
 
 
 @exercise(
@@ -398,13 +546,26 @@ def _e13_5_2():
     title="Read the payload-ratio chart backwards",
     question=(
         "In the payload-ratio explorer (Fig. 13.4), on the curve for structural ratio 0.10, "
-        "read the payload ratio lambda at which the burnout speed is 1.5 Isp g0."
+        "read the payload ratio lambda at which the burnout speed is {speed_over_c} Isp g0."
     ),
     parts=(Part("payload_ratio", "payload ratio", rel_tol=0.05),),
     figure="Fig. 13.4",
+    # where the curve is steep enough to read, and lambda within the chart's default 0.5
+    parameters=(
+        Parameter("speed_over_c", default=1.5, low=1.0, high=1.8, unit="", decimals=1),
+    ),
+    answer_range={"payload_ratio": (0.05, 0.5)},
 )
-def _e13_5_3():
-    return {"payload_ratio": payload_ratio(math.exp(1.5), 0.10)}
+def _e13_5_3(*, speed_over_c):
+    return {"payload_ratio": payload_ratio(math.exp(speed_over_c), 0.10)}
+
+
+def _stage_speeds(values, n_stages):
+    """Burnout speed of ``n_stages`` similar stages of E13.5.4's variant ``values`` [m/s]."""
+    return restricted_staging(n_stages, isp=values["isp"],
+                              structural_ratio=values["structural_ratio"],
+                              payload_fraction=values["payload_fraction"],
+                              payload_mass=1.0).burnout_velocity
 
 
 @exercise(
@@ -412,23 +573,37 @@ def _e13_5_3():
     section="13.5",
     title="Read the stage-count chart: stages for 12 km/s and the limit",
     question=(
-        "In the stage-count explorer (Fig. 13.8), set Isp = 400 s, payload fraction 0.02 and "
-        "structural ratio 0.10. (a) How many similar stages are needed to reach 12 km/s? "
-        "(b) What burnout speed do the points approach as N grows?"
+        "In the stage-count explorer (Fig. 13.8), set Isp = {isp} s, payload fraction "
+        "{payload_fraction} and structural ratio {structural_ratio}. (a) How many similar "
+        "stages are needed to reach 12 km/s? (b) What burnout speed do the points approach as "
+        "N grows?"
     ),
     parts=(
         Part("n_stages", "fewest stages reaching 12 km/s", integer=True),
         Part("speed_limit", "limiting burnout speed", "m/s", rel_tol=0.02),
     ),
     figure="Fig. 13.8",
+    parameters=(
+        Parameter("isp", default=400, low=350, high=460, unit="s", decimals=0),
+        Parameter("payload_fraction", default=0.02, low=0.01, high=0.04, unit="",
+                  decimals=2),
+        Parameter("structural_ratio", default=0.10, low=0.05, high=0.15, unit="", decimals=2),
+    ),
+    # settings on the explorer's sliders (Isp in steps of 5 s) for which one stage falls short
+    # of 12 km/s and the limit clears it by at least 4 % (a few stages reach it, fewer than
+    # the explorer's 20)
+    valid=lambda v: v["isp"] % 5 == 0 and _stage_speeds(v, 1) < 12e3 <= 12.5e3 <= (
+        burnout_velocity_limit(v["isp"], structural_ratio=v["structural_ratio"],
+                               payload_fraction=v["payload_fraction"])),
+    answer_range={"n_stages": (2.0, 15.0), "speed_limit": (12.5e3, 20e3)},
 )
-def _e13_5_4():
+def _e13_5_4(**values):
     n = 1
-    while restricted_staging(n, isp=400.0, structural_ratio=0.10, payload_fraction=0.02,
-                              payload_mass=1.0).burnout_velocity < 12e3:
+    while _stage_speeds(values, n) < 12e3:
         n += 1
-    return {"n_stages": n, "speed_limit": burnout_velocity_limit(400.0, structural_ratio=0.10,
-                                                                 payload_fraction=0.02)}
+    return {"n_stages": n, "speed_limit": burnout_velocity_limit(
+        values["isp"], structural_ratio=values["structural_ratio"],
+        payload_fraction=values["payload_fraction"])}
 
 
 @exercise(
@@ -436,14 +611,19 @@ def _e13_5_4():
     section="13.5",
     title="The payload fraction that caps any number of stages at 9 km/s",
     question=(
-        "Similar stages have Isp = 330 s and structural ratio 0.10. At what payload fraction "
-        "is 9 km/s the limit that no number of stages can exceed?"
+        "Similar stages have Isp = {isp} s and structural ratio {structural_ratio}. At what "
+        "payload fraction is 9 km/s the limit that no number of stages can exceed?"
     ),
     parts=(Part("payload_fraction", "payload fraction"),),
+    parameters=(
+        Parameter("isp", default=330, low=280, high=460, unit="s", decimals=0),
+        Parameter("structural_ratio", default=0.10, low=0.05, high=0.20, unit="", decimals=2),
+    ),
+    answer_range={"payload_fraction": (0.01, 0.15)},
 )
-def _e13_5_5():
+def _e13_5_5(*, isp, structural_ratio):
     # Eq. (13.61) solved for the payload fraction
-    return {"payload_fraction": math.exp(-9e3 / (330.0 * G0 * (1 - 0.10)))}
+    return {"payload_fraction": math.exp(-9e3 / (isp * G0 * (1 - structural_ratio)))}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -481,15 +661,29 @@ def _p13_5():
     section="13.6",
     title="Lightest two-stage vehicle for a 10 kg payload at 6.2 km/s",
     question=(
-        "Stage 1 has Isp = 300 s and structural ratio 0.2, stage 2 Isp = 235 s and 0.3. "
-        "Find the smallest total mass that takes a 10 kg payload to 6.2 km/s in field-free "
-        "space."
+        "Stage 1 has Isp = {isp_1} s and structural ratio {structural_ratio_1}, stage 2 Isp = "
+        "{isp_2} s and {structural_ratio_2}. Find the smallest total mass that takes a 10 kg "
+        "payload to 6.2 km/s in field-free space."
     ),
     parts=(Part("total_mass", "optimum total mass", "kg", rel_tol=0.005),),
     printed="1125 kg",
+    # the payload and speed are in the title; the stages vary (one decimal, as printed)
+    parameters=(
+        _around("isp_1", PROBLEM_13_6.isp[0], spread=0.1, unit="s", decimals=0),
+        Parameter("structural_ratio_1", default=PROBLEM_13_6.structural_ratio[0], low=0.1,
+                  high=0.2, unit="", decimals=1),
+        _around("isp_2", PROBLEM_13_6.isp[1], spread=0.1, unit="s", decimals=0),
+        Parameter("structural_ratio_2", default=PROBLEM_13_6.structural_ratio[1], low=0.2,
+                  high=0.3, unit="", decimals=1),
+    ),
+    # tens to a few hundred times the 10 kg payload
+    answer_range={"total_mass": (100.0, 5000.0)},
 )
-def _p13_6():
-    return {"total_mass": optimal_staging(**PROBLEM_13_6.optimal_staging_inputs()).total_mass}
+def _p13_6(**stages):
+    inputs = PROBLEM_13_6.optimal_staging_inputs(
+        isp=(stages["isp_1"], stages["isp_2"]),
+        structural_ratio=(stages["structural_ratio_1"], stages["structural_ratio_2"]))
+    return {"total_mass": optimal_staging(**inputs).total_mass}
 
 
 @exercise(
@@ -497,17 +691,32 @@ def _p13_6():
     section="13.6",
     title="Optimal split of a kerosene first stage and a hydrogen second stage",
     question=(
-        "Stage 1: Isp = 300 s, structural ratio 0.10; stage 2: Isp = 450 s, structural ratio "
-        "0.15. Find the lightest vehicle that takes 5000 kg to 9 km/s in field-free space: "
-        "(a) its total mass, (b) the mass ratio of stage 1."
+        "Stage 1: Isp = {isp_1} s, structural ratio {structural_ratio_1}; stage 2: Isp = "
+        "{isp_2} s, structural ratio {structural_ratio_2}. Find the lightest vehicle that takes "
+        "{payload_mass} kg to {delta_v_kms} km/s in field-free space: (a) its total mass, (b) the "
+        "mass ratio of stage 1."
     ),
     parts=(
         Part("total_mass", "total mass", "kg", rel_tol=0.005),
         Part("n1", "mass ratio of stage 1", rel_tol=0.005),
     ),
+    parameters=(
+        Parameter("isp_1", default=300, low=270, high=340, unit="s", decimals=0),
+        Parameter("structural_ratio_1", default=0.10, low=0.06, high=0.12, unit="", decimals=2),
+        Parameter("isp_2", default=450, low=420, high=465, unit="s", decimals=0),
+        Parameter("structural_ratio_2", default=0.15, low=0.10, high=0.18, unit="",
+                  decimals=2),
+        Parameter("payload_mass", default=5000, low=2000, high=10000, unit="kg", decimals=0),
+        Parameter("delta_v_kms", default=9, low=8, high=9, unit="km/s", decimals=0),
+    ),
+    # a launcher of 5 to 100 payload masses, each stage doing part of the work
+    answer_range={"total_mass": (10e3, 1e6), "n1": (1.1, 8.0)},
 )
-def _e13_6_1():
-    r = optimal_staging(9e3, isp=[300.0, 450.0], structural_ratio=[0.10, 0.15], payload_mass=5000.0)
+def _e13_6_1(*, isp_1, structural_ratio_1, isp_2, structural_ratio_2, payload_mass,
+             delta_v_kms):
+    r = optimal_staging(delta_v_kms * 1e3, isp=[isp_1, isp_2],
+                        structural_ratio=[structural_ratio_1, structural_ratio_2],
+                        payload_mass=payload_mass)
     return {"total_mass": r.total_mass, "n1": r.mass_ratios[0]}
 
 
