@@ -5,6 +5,17 @@ To add an exercise, add one ``@exercise(...)`` block to the section it belongs t
 parts are written there once, with the function that solves it with rocketlib.
 The chapter's own problems come first in their section; the chapter's data
 come from :mod:`rocketlib.examples`.
+
+Most exercises have per-student variants: their data are ``parameters``, the
+question a template, and ``answer_range`` states where every variant's answers lie
+(tests/test_variants.py checks it over 1,000 seeds each). These keep one statement:
+
+* E13.2.2 and E13.4.5: their one datum is in the title or is a named launch site;
+* E13.3.3 and E13.6.2: they reuse another exercise's data without restating them;
+* E13.4.2: its solver searches the pitchover by flying the turn (0.3 s a variant);
+* E13.4.4: it is read off the explorer, and its parts name the angles to set;
+* P13.5 and E13.6.3: the functions and circles of a worked method, not data;
+* EO.1 to EO.4: each sizes or flies a vehicle to orbit, a second or so a variant.
 """
 
 import dataclasses

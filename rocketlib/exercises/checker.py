@@ -172,6 +172,14 @@ def check(exercise_id, answer, unit=None, *, seed=None):
     >>> result = check("E13.3.2", {"isp": 339.8})
     >>> result.correct, result.complete, result.unanswered
     (False, False, ('burn_time',))
+
+    A student's variant is graded against its own numbers (the book's answer is not
+    accepted for it):
+
+    >>> from rocketlib.exercises import seed_for
+    >>> seed = seed_for(course_key="AE 4301 2027", student_id="s1234567", exercise_id="P13.3")
+    >>> check("P13.3", 2502, seed=seed).correct
+    False
     """
     if not isinstance(exercise_id, str) or exercise_id not in EXERCISES:
         raise ValueError(
