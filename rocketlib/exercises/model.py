@@ -178,7 +178,7 @@ class Exercise:
     parameters: tuple[Parameter, ...] = field(default=(), repr=False)
     template: str | None = field(default=None, repr=False)
     answer_range: Mapping[str, tuple[float, float]] = field(
-        default_factory=lambda: MappingProxyType({}), repr=False)
+        default_factory=lambda: MappingProxyType({}), repr=False, hash=False)
     valid: Callable[[dict], bool] | None = field(default=None, repr=False, compare=False)
 
     @property
