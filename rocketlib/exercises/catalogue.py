@@ -69,9 +69,10 @@ _EXAMPLE_13_3 = EXAMPLE_13_3.vehicle_inputs()
 def _around(name, default, *, spread, unit, decimals):
     """A parameter drawn within ``spread`` (0.2: +-20 %) of a value of rocketlib.examples."""
     scale = 10**decimals
-    return Parameter(name, default=default, low=math.floor(default * (1 - spread) * scale) / scale,
-                     high=math.ceil(default * (1 + spread) * scale) / scale, unit=unit,
-                     decimals=decimals)
+    # rounded to 1e-6 of the last decimal first: 450,000 x 1.1 is 495,000.00000000006
+    low, high = (round(default * (1 + sign * spread) * scale, 6) for sign in (-1, 1))
+    return Parameter(name, default=default, low=math.floor(low) / scale,
+                     high=math.ceil(high) / scale, unit=unit, decimals=decimals)
 
 
 # ---------------------------------------------------------------------------------------------
