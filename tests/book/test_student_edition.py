@@ -6,18 +6,22 @@ the sources ({solution} and {solution-start} directives in book/) and in the nor
 of everything inside them must not appear in any file under _build/student/, the folder
 that is published: not in a page, not in the search index, not in the decompressed
 objects.inv, not in any asset or notebook, not in any member of an archive (a wheel, a zip)
-it ships. That folder holds only what is served. A file byte for byte the official Pyodide
-runtime's (its sha256 that of pins.toml or of the verified pyodide-lock.json) is not read:
-those bytes are Pyodide's release, not ours.
+it ships. That folder holds only what is served. A file byte for byte a third party's is not
+read, since those bytes are not ours: one of the official Pyodide runtime (its sha256 that of
+pins.toml or of the verified pyodide-lock.json), or one installed in this environment from
+the hash-pinned lock (the theme's, MathJax's, JupyterLite's files).
 """
 
 import hashlib
 import io
 import json
+import os
 import re
+import sys
 import tomllib
 import zipfile
 import zlib
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -60,22 +64,31 @@ def normalized(text):
     return " ".join(text.split())
 
 
+@cache
+def normal_build():
+    """The normal build's pages, each parsed once: (the text of each solution, cut at its
+    lines; the ids of the solutions and of everything inside them; each page's text with its
+    solutions taken out)."""
+    in_solutions, labels, elsewhere = [], set(), []
+    for page in sorted(HTML.rglob("*.html")):
+        soup = BeautifulSoup(page.read_text(), "html.parser")
+        for solution in soup.select("div.solution"):
+            in_solutions.extend(solution.get_text("\n").split("\n"))
+            labels.update(e["id"] for e in [solution, *solution.find_all(id=True)] if e.get("id"))
+            solution.decompose()
+        elsewhere.append(normalized(soup.get_text(" ")))
+    return in_solutions, frozenset(labels), elsewhere
+
+
 def solution_only_text():
     """Pieces of solution text in the normal build that nothing else in the book says: not
     another part of a page, and not rocketlib's own source, which the book ships (a solution's
     code printing a library table's column name gives no answer away)."""
-    in_solutions = set()
-    elsewhere = [normalized(p.read_text()) for p in (ROOT / "rocketlib").rglob("*.py")]
-    for page in HTML.rglob("*.html"):
-        soup = BeautifulSoup(page.read_text(), "html.parser")
-        for solution in soup.select("div.solution"):
-            for piece in solution.get_text("\n").split("\n"):
-                if len(normalized(piece)) >= MIN_LENGTH:
-                    in_solutions.add(normalized(piece))
-            solution.decompose()
-        elsewhere.append(normalized(soup.get_text(" ")))
-    elsewhere = "\n".join(elsewhere)
-    return sorted(piece for piece in in_solutions if piece not in elsewhere)
+    in_solutions, _, pages = normal_build()
+    elsewhere = "\n".join(
+        [*pages, *(normalized(p.read_text()) for p in (ROOT / "rocketlib").rglob("*.py"))])
+    pieces = {normalized(piece) for piece in in_solutions if len(normalized(piece)) >= MIN_LENGTH}
+    return sorted(piece for piece in pieces if piece not in elsewhere)
 
 
 def inventory(path):
@@ -87,12 +100,7 @@ def inventory(path):
 
 def labels_in_solutions():
     """The ids of the solutions of the normal build and of everything inside them."""
-    ids = set()
-    for page in HTML.rglob("*.html"):
-        soup = BeautifulSoup(page.read_text(), "html.parser")
-        for solution in soup.select("div.solution"):
-            ids.update(e["id"] for e in [solution, *solution.find_all(id=True)] if e.get("id"))
-    return ids
+    return set(normal_build()[1])
 
 
 def published_text(path):
@@ -105,11 +113,24 @@ def published_text(path):
 def official_runtime():
     """The sha256 of every file of Pyodide's own release: its core files, as pins.toml pins
     them, and its packages, as the official pyodide-lock.json lists them (that lock read only
-    when its own sha256 is the pinned one). Empty without the verified cache."""
+    when its own sha256 is the pinned one); none without the verified cache."""
     pins = tomllib.loads((LIVE / "pins.toml").read_text())["pyodide"]["files"]
     digests = set(pins.values())
     if LOCK.is_file() and hashlib.sha256(LOCK.read_bytes()).hexdigest() == pins[LOCK.name]:
         digests |= {p["sha256"] for p in json.loads(LOCK.read_text())["packages"].values()}
+    return digests
+
+
+def installed(sizes):
+    """The sha256 of each file in this environment (sys.prefix: every package pip installed
+    from the hash-pinned lock) whose size is one of ``sizes``: the theme's, MathJax's and
+    JupyterLite's files, copied into the book unchanged."""
+    digests = set()
+    for folder, _, names in os.walk(sys.prefix):
+        for name in names:
+            path = Path(folder, name)
+            if not path.is_symlink() and path.is_file() and path.stat().st_size in sizes:
+                digests.add(hashlib.sha256(path.read_bytes()).hexdigest())
     return digests
 
 
@@ -170,7 +191,7 @@ def test_student_edition_has_no_solution(sources):
     files = sorted(p for p in PUBLISHED.rglob("*") if p.is_file())
     assert STUDENT / "searchindex.js" in files and STUDENT / "objects.inv" in files
     labels = sorted(labels_in_solutions())
-    official = official_runtime()
+    official = official_runtime() | installed({p.stat().st_size for p in files})
     read = []
     for path in files:
         for name, text in readable(path, official):
