@@ -23,6 +23,7 @@ same section, shown (not inside a collapsed solution).
 """
 
 import base64
+import html
 import http.server
 import json
 import os
@@ -155,6 +156,8 @@ return ['.bd-header', '.bd-sidebar-primary', '.bd-sidebar-secondary', '.bd-foote
     .some((e) => getComputedStyle(e).display !== 'none'));
 """
 
+ID = re.compile(r"<[a-zA-Z][^>]*?\sid=\"([^\"]*)\"")
+
 
 class QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
@@ -190,8 +193,9 @@ def fetch(url):
         return error.code, frozenset()
     if not url.endswith(".html"):
         return status, frozenset()
-    soup = BeautifulSoup(body, "html.parser")
-    return status, frozenset(tag["id"] for tag in soup.find_all(id=True))
+    # the ids by a pattern, not a parse: Sphinx writes every attribute in double quotes, and
+    # parsing each linked page (the API pages link to most others) cost seconds a page
+    return status, frozenset(html.unescape(i) for i in ID.findall(body.decode()))
 
 
 def resolves(link):
