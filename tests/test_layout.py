@@ -28,6 +28,8 @@ LAYERS = {
     "data": ("examples",),
     # what the reader sees: figures, explorers, exercises, the book's helpers
     "presentation": ("figures", "widgets", "exercises", "book"),
+    # the instructor's grader, on top of the exercises: nothing of rocketlib imports it
+    "classroom": ("grade",),
 }
 ORDER = tuple(name for modules in LAYERS.values() for name in modules)
 RANK = {name: rank for rank, name in enumerate(ORDER)}

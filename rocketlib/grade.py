@@ -1,0 +1,361 @@
+"""Grade a class's answer files: ``python -m rocketlib.grade`` (issue 18).
+
+The instructor runs it, with the course key, on a folder of the answer files the students
+downloaded from the book ("Download my answers"). Each student's numbers are their own
+variant: the seed of an exercise is :func:`~rocketlib.exercises.seed_for` of the course
+key, the student's id and the exercise id, so the grader recomputes every seed and grades
+each answer against that student's variant with the same
+:func:`~rocketlib.exercises.check` the book runs. A part is worth one point when it is
+right within its tolerance, else none.
+
+An answer file is JSON (:data:`FORMAT`)::
+
+    {"format": "rocketlib-answers/1", "student_id": "s1234567", "book_version": "1.0.0",
+     "answers": [{"exercise": "P13.3", "part": "empty_mass", "seed": 4914140339523778264,
+                  "value": 2502.0, "unit": "kg", "time": "2027-03-01T10:15:00Z"}]}
+
+A bad file never stops the run: malformed JSON, a wrong format, an unknown student, a
+second file of a student, another book version, an answer with another student's seed or
+for an exercise not assessed. Each is reported in ``summary.csv``, beside every file that
+was read, so nothing handed in is lost.
+
+Outputs, in the output folder: ``gradebook.csv`` (a row per student of the roster, a
+column per part, the total), ``canvas.csv`` (Canvas's gradebook import: Student, ID, SIS
+User ID, Section, the assignment), ``gradescope/<student_id>.json`` (Gradescope's
+``results.json`` format), ``feedback/<student_id>.txt`` and ``summary.csv``.
+
+Not yet: grading notebooks (each in its own limited subprocess); see the README, "Teaching
+with it".
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import tomllib
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rocketlib.exercises import EXERCISES, check, seed_for
+
+__all__ = ["FORMAT", "Course", "Gradebook", "grade_class", "main", "read_roster",
+           "write_outputs"]
+
+FORMAT = "rocketlib-answers/1"
+"""The ``format`` field of an answer file this grader reads."""
+
+KEY_ENV = "ROCKETLIB_COURSE_KEY"
+"""The environment variable that holds the course key, unless ``course.toml`` names another."""
+
+
+@dataclass(frozen=True)
+class Course:
+    """A course's grading setup, from its ``course.toml``.
+
+    Attributes
+    ----------
+    name : str
+        The course, e.g. ``"AE 4301, spring 2027"`` (the Canvas assignment is named after it).
+    assessed : tuple of str
+        The ids of the graded exercises, in the gradebook's order.
+    key_env : str
+        The environment variable holding the course key.
+    key_file : Path or None
+        A file holding the key instead; it must lie outside the repository.
+    """
+
+    name: str
+    assessed: tuple[str, ...]
+    key_env: str = KEY_ENV
+    key_file: Path | None = None
+
+    def __post_init__(self):
+        unknown = [e for e in self.assessed if e not in EXERCISES]
+        if not self.assessed or unknown:
+            raise ValueError(f"assessed must name exercises of the book, got unknown "
+                             f"{unknown or 'nothing'}; known: {', '.join(EXERCISES)}")
+
+    @classmethod
+    def from_toml(cls, path):
+        """Read ``[course]`` of a TOML file: name, assessed, and key_env or key_file."""
+        data = tomllib.loads(Path(path).read_text(encoding="utf-8")).get("course", {})
+        key_file = data.get("key_file")
+        return cls(name=str(data.get("name", "Rocket vehicle dynamics")),
+                   assessed=tuple(data.get("assessed", ())),
+                   key_env=str(data.get("key_env", KEY_ENV)),
+                   key_file=Path(key_file).expanduser() if key_file else None)
+
+    def key(self, environ=os.environ):
+        """The course key: from ``key_file`` if set, else from the environment variable."""
+        if self.key_file is not None:
+            repository = Path(__file__).resolve().parents[1]
+            if self.key_file.resolve().is_relative_to(repository):
+                raise ValueError(f"key_file must lie outside the repository, got {self.key_file}")
+            key = self.key_file.read_text(encoding="utf-8").strip()
+        else:
+            key = environ.get(self.key_env, "").strip()
+        if not key:
+            raise ValueError(f"no course key: set {self.key_env} or key_file in course.toml")
+        return key
+
+    @property
+    def columns(self):
+        """``(exercise id, part name)`` of every graded part, in order."""
+        return tuple((e, p.name) for e in self.assessed for p in EXERCISES[e].parts)
+
+
+@dataclass(frozen=True)
+class Student:
+    """One row of the roster."""
+
+    student_id: str
+    name: str
+    sis_id: str = ""
+    section: str = ""
+
+
+def read_roster(path):
+    """The roster: a CSV with columns ``student_id`` and ``name`` (``sis_id``, ``section``
+    optional), one student a row.
+
+    Raises
+    ------
+    ValueError
+        For a missing column, an empty or repeated id.
+    """
+    with open(path, newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    students = {}
+    for number, row in enumerate(rows, start=2):
+        if "student_id" not in row or "name" not in row:
+            raise ValueError(f"the roster {path} needs columns student_id and name, "
+                             f"got {sorted(row)}")
+        sid = (row["student_id"] or "").strip()
+        if not sid or sid in students:
+            raise ValueError(f"roster line {number}: student_id must be set and unique, "
+                             f"got {sid!r}")
+        students[sid] = Student(sid, (row["name"] or "").strip(),
+                                (row.get("sis_id") or "").strip(),
+                                (row.get("section") or "").strip())
+    return students
+
+
+@dataclass
+class Gradebook:
+    """The grades: points per student per part, the feedback and every file's fate."""
+
+    course: Course
+    students: Mapping[str, Student]
+    points: dict = field(default_factory=dict)  # student id -> {(exercise, part): 0 or 1}
+    feedback: dict = field(default_factory=dict)  # student id -> [lines]
+    files: list = field(default_factory=list)  # (file, student id or "", status, detail)
+
+    def total(self, student_id):
+        return sum(self.points.get(student_id, {}).values())
+
+
+def _problem(answer, student_id, course, key):
+    """Why one answer of a file is not graded, or None."""
+    exercise, part = answer.get("exercise"), answer.get("part")
+    if exercise not in course.assessed:
+        return f"{exercise!r} is not an assessed exercise"
+    if part not in {p.name for p in EXERCISES[exercise].parts}:
+        return f"{exercise} has no part {part!r}"
+    value = answer.get("value")
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+        return f"{exercise}/{part}: the value must be a finite number, got {value!r}"
+    if answer.get("seed") != seed_for(course_key=key, student_id=student_id, exercise_id=exercise):
+        return f"{exercise}/{part}: the seed is not this student's (another student's numbers?)"
+    return None
+
+
+def _read(path):
+    """(student id, answers) of an answer file; ValueError saying what is wrong."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ValueError(f"not JSON: {error}") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise ValueError(f"not an answer file of the book (format must be {FORMAT!r})")
+    if not isinstance(data.get("student_id"), str) or not isinstance(data.get("answers"), list):
+        raise ValueError("an answer file needs a student_id (text) and a list of answers")
+    return data["student_id"].strip(), data.get("book_version"), data["answers"]
+
+
+def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Student], key: str,
+                book_version: str) -> Gradebook:
+    """Grade every answer file of ``paths``; a bad one is reported, never fatal.
+
+    Parameters
+    ----------
+    paths : iterable of path
+        The answer files (``*.json``).
+    course : Course
+        The assessed exercises.
+    students : mapping
+        The roster, from :func:`read_roster`.
+    key : str
+        The course key.
+    book_version : str
+        The version of the book the class used; a file of another version is refused.
+
+    Returns
+    -------
+    Gradebook
+
+    Examples
+    --------
+    >>> course = Course(name="demo", assessed=("P13.3",))
+    >>> book = grade_class([], course=course, students={}, key="k", book_version="1.0.0")
+    >>> book.files
+    []
+    """
+    book = Gradebook(course=course, students=dict(students))
+    seen = {}
+    for path in sorted(Path(p) for p in paths):
+        try:
+            student_id, version, answers = _read(path)
+        except (OSError, ValueError) as error:
+            book.files.append((str(path), "", "refused", str(error)))
+            continue
+        if student_id not in students:
+            book.files.append((str(path), student_id, "refused", "not on the roster"))
+            continue
+        if student_id in seen:
+            book.files.append((str(path), student_id, "refused",
+                               f"a second file of this student (graded: {seen[student_id]})"))
+            continue
+        if version != book_version:
+            book.files.append((str(path), student_id, "refused",
+                               f"book version {version!r}, not {book_version!r}"))
+            continue
+        seen[student_id] = str(path)
+        latest = {}  # (exercise, part) -> the answer given last
+        problems = []
+        for answer in answers:
+            reason = (_problem(answer, student_id, course, key) if isinstance(answer, dict)
+                      else f"not an answer: {answer!r}")
+            if reason:
+                problems.append(reason)
+                continue
+            slot = (answer["exercise"], answer["part"])
+            when = str(answer.get("time", ""))
+            if slot not in latest or when >= str(latest[slot].get("time", "")):
+                latest[slot] = answer
+        points, lines = {}, []
+        for exercise in course.assessed:
+            given = {part: (float(a["value"]), a.get("unit") or None)
+                     for (e, part), a in latest.items() if e == exercise}
+            seed = seed_for(course_key=key, student_id=student_id, exercise_id=exercise)
+            verdicts = {}
+            if given:
+                try:
+                    verdicts = {p.part: p for p in check(exercise, given, seed=seed).parts}
+                except ValueError as error:  # e.g. a unit the checker does not know
+                    problems.append(f"{exercise}: {error}")
+            for part in EXERCISES[exercise].parts:
+                verdict = verdicts.get(part.name)
+                points[(exercise, part.name)] = int(bool(verdict and verdict.correct))
+                lines.append(f"{exercise}/{part.name}: "
+                             + (verdict.message if verdict else "no answer"))
+        book.points[student_id] = points
+        book.feedback[student_id] = lines + [f"not graded: {p}" for p in problems]
+        book.files.append((str(path), student_id, "graded",
+                           f"{len(problems)} answer(s) not graded" if problems else ""))
+    return book
+
+
+def _write_csv(path, header, rows):
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(header)
+        writer.writerows(rows)
+
+
+def write_outputs(book: Gradebook, folder):
+    """Write gradebook.csv, canvas.csv, gradescope/, feedback/ and summary.csv into folder."""
+    folder = Path(folder)
+    (folder / "gradescope").mkdir(parents=True, exist_ok=True)
+    (folder / "feedback").mkdir(exist_ok=True)
+    columns = book.course.columns
+    maximum = len(columns)
+    _write_csv(folder / "gradebook.csv",
+               ["student_id", "name", *(f"{e}/{p}" for e, p in columns), "total", "max"],
+               [[s.student_id, s.name,
+                 *(book.points.get(s.student_id, {}).get(c, 0) for c in columns),
+                 book.total(s.student_id), maximum] for s in book.students.values()])
+    assignment = f"{book.course.name} ({maximum})"
+    _write_csv(folder / "canvas.csv", ["Student", "ID", "SIS User ID", "Section", assignment],
+               [["Points Possible", "", "", "", maximum]]
+               + [[s.name, "", s.sis_id, s.section, book.total(s.student_id)]
+                  for s in book.students.values()])
+    for sid in book.students:
+        points = book.points.get(sid, {})
+        tests = [{"name": f"{e}/{p}", "score": points.get((e, p), 0), "max_score": 1}
+                 for e, p in columns]
+        result = {"score": book.total(sid), "tests": tests,
+                  "output": "\n".join(book.feedback.get(sid, ["no answer file"]))}
+        (folder / "gradescope" / f"{sid}.json").write_text(json.dumps(result, indent=1) + "\n")
+        (folder / "feedback" / f"{sid}.txt").write_text(
+            f"{book.course.name}: {book.total(sid)} of {maximum}\n"
+            + "\n".join(book.feedback.get(sid, ["no answer file was handed in"])) + "\n")
+    _write_csv(folder / "summary.csv", ["file", "student_id", "status", "detail"], book.files)
+
+
+EPILOG = """examples:
+  export ROCKETLIB_COURSE_KEY=...   # the course key, never in the repository
+  python -m rocketlib.grade --course course.toml --roster roster.csv submissions/ -o grades/
+  python -m rocketlib.grade --course course.toml --roster roster.csv a.json b.json -o grades/
+
+course.toml:
+  [course]
+  name = "AE 4301, spring 2027"
+  assessed = ["P13.3", "E13.4.1", "E13.5.2"]
+  key_env = "ROCKETLIB_COURSE_KEY"   # or: key_file = "~/teaching/ae4301.key"
+"""
+
+
+def main(argv=None):
+    """The command line: ``python -m rocketlib.grade --help``."""
+    parser = argparse.ArgumentParser(
+        prog="python -m rocketlib.grade", epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Grade the answer files a class downloaded from the book, each student "
+                    "against their own numbers (their variant, from the course key).")
+    parser.add_argument("submissions", nargs="+", type=Path,
+                        help="answer files (*.json), or folders of them")
+    parser.add_argument("--course", type=Path, required=True, help="the course.toml")
+    parser.add_argument("--roster", type=Path, required=True,
+                        help="CSV with student_id and name (sis_id, section optional)")
+    parser.add_argument("--book-version", default=None,
+                        help="the book version the class used (default: this rocketlib's)")
+    parser.add_argument("-o", "--output", type=Path, default=Path("grades"),
+                        help="the folder for the outputs (default: grades/)")
+    args = parser.parse_args(argv)
+    try:
+        course = Course.from_toml(args.course)
+        key = course.key()
+        students = read_roster(args.roster)
+    except (OSError, ValueError) as error:
+        parser.exit(2, f"rocketlib.grade: {error}\n")
+    from importlib.metadata import version
+
+    paths = [p for s in args.submissions for p in (sorted(s.rglob("*.json")) if s.is_dir()
+                                                    else [s])]
+    book = grade_class(paths, course=course, students=students, key=key,
+                       book_version=args.book_version or version("rocketlib"))
+    write_outputs(book, args.output)
+    refused = sum(1 for f in book.files if f[2] == "refused")
+    print(f"{len(book.files)} file(s): {len(book.files) - refused} graded, {refused} refused "
+          f"(see {args.output / 'summary.csv'}); {len(students)} student(s) in "
+          f"{args.output / 'gradebook.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
