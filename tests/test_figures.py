@@ -213,9 +213,10 @@ def test_thrust_altitude_marks_the_matched_altitude():
 # --- Fig. 13.3: the gravity turn -----------------------------------------------------------
 
 def test_gravity_turn_lines_end_at_the_burnout_state():
+    # by default the figure flies Example 13.3 as its text states it: T = 933.913 kN
     fig = figures.gravity_turn_figure()
     plot_path, plot_q = fig.axes
-    result = simulate_gravity_turn(thrust=1.4 * M0 * G0, **VEHICLE)
+    result = simulate_gravity_turn(thrust=933.913e3, **VEHICLE)
     path = plot_path.lines[0]
     assert path.get_xdata()[-1] == pytest.approx(result.burnout_downrange / 1e3, rel=1e-12)
     assert path.get_ydata()[-1] == pytest.approx(result.burnout_altitude / 1e3, rel=1e-12)

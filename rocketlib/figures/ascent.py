@@ -20,7 +20,7 @@ from rocketlib._validation import (
 )
 from rocketlib.atmosphere import pressure
 from rocketlib.constants import G0
-from rocketlib.examples import EXAMPLE_13_2, EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
+from rocketlib.examples import EXAMPLE_13_2, EXAMPLE_13_3
 from rocketlib.figures.style import (
     _BLUE,
     _GREY,
@@ -296,10 +296,11 @@ class GravityTurnPlot:
 
 
 
-# Example 13.3's vehicle (rocketlib.examples), with the thrust as the chapter's program set it,
-# T = 1.4 m0 g0: the explorer's thrust-to-weight slider starts there.
+# Example 13.3's vehicle (rocketlib.examples), its thrust the example's 933.913 kN as a
+# thrust-to-weight ratio (1.4000 to four decimals): the explorer's slider starts there, and the
+# figure, the explorer and the exercises fly one vehicle.
 _EX = EXAMPLE_13_3
-_TW = EXAMPLE_13_3_PROGRAM.thrust_to_weight
+_TW = EXAMPLE_13_3.thrust_to_weight
 
 
 def gravity_turn_figure(pitchover_altitude=_EX.pitchover_altitude,
@@ -328,8 +329,8 @@ def gravity_turn_figure(pitchover_altitude=_EX.pitchover_altitude,
     pitchover_angle_deg : float, optional
         Flight-path angle gamma_0 set at pitchover [deg] (89.85 deg).
     thrust_to_weight : float, optional
-        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (1.4, as the chapter's program
-        set it: 933.91 kN with m0 = 68,000 kg).
+        Liftoff thrust-to-weight ratio T / (m0 g0) [-] (Example 13.3's: its 933.913 kN
+        with m0 = 68,000 kg, 1.4000 to four decimals).
     isp : float, optional
         Specific impulse [s] (390 s).
     mass_ratio : float, optional
