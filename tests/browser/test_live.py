@@ -16,8 +16,9 @@ every figure of a page; a reload starts from the browser's Cache Storage; the st
 cancelled; on a wide screen the figure stays in view while its controls move, on a phone
 it is drawn in one column.
 
-``make browser`` runs the checks of Fig. 13.3 only (the five-minute ``make test``); ``make
-test-live`` (LIVE_ALL=1) runs all of them, and in JupyterLite: Run All on every notebook (each
+``make browser`` (the five-minute ``make test``) starts Fig. 13.3 once, moves a slider and
+checks the page's requests; ``make test-live`` (LIVE_ALL=1) runs all of them, its controls'
+refusals and text alternatives too, and in JupyterLite: Run All on every notebook (each
 opened from its page's launcher; no error output, the exercises' solutions pass ``check``),
 a slider of an explorer there redrawing its figure, and the notice that a copy the reader
 saved from an older version of a notebook is not the book's (the copy is kept).
@@ -235,6 +236,7 @@ def test_live_figure(browser, server, number):
                          int(live.box.get_attribute("data-live-move-ms"))})
 
 
+@needs_all
 def test_fig_13_3_controls_tell_the_truth(browser, server):
     live = _open(browser, server, "13.3")
     live.start()
