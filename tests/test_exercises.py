@@ -15,6 +15,7 @@ import pytest
 from gravity_turn_reference import reference_gravity_turn
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
+from wrong_answers import wrong_answer
 
 from rocketlib import examples
 from rocketlib.exercises import EXERCISES, UNITS, CheckResult, Exercise, Part, PartCheck, check
@@ -285,14 +286,6 @@ def independent(exercise_id):
     return _CACHE[exercise_id]
 
 
-def _wrong(part, value):
-    if part.integer:
-        return value + 1
-    if part.abs_tol:
-        return value + 7 * part.abs_tol
-    return value * 1.13
-
-
 # ---------------------------------------------------------------------------------------------
 # Every exercise: right, wrong, wrong unit
 # ---------------------------------------------------------------------------------------------
@@ -337,7 +330,7 @@ def test_wrong_answer_is_rejected_without_revealing_the_answer(exercise_id):
     exercise = EXERCISES[exercise_id]
     answers = independent(exercise_id)
     for part in exercise.parts:
-        result = check(exercise_id, {part.name: _wrong(part, answers[part.name])})
+        result = check(exercise_id, {part.name: wrong_answer(part, answers[part.name])})
         assert not result.correct
         text = str(result) + result._repr_markdown_()
         assert "Not yet" in text or "Close" in text

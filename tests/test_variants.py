@@ -13,6 +13,7 @@ import math
 import re
 
 import pytest
+from wrong_answers import wrong_answer
 
 from rocketlib.examples import PROBLEM_13_2, PROBLEM_13_3, PROBLEM_13_4, PROBLEM_13_6
 from rocketlib.exercises import (
@@ -179,14 +180,6 @@ def test_1000_variants_solve_and_answer_in_the_stated_range(exercise_id):
                 exercise_id, dict(variant(exercise_id, seed).values), name, value)
 
 
-def _perturbed(part, value):
-    if part.integer:
-        return value + 1
-    if part.abs_tol:
-        return value + 5 * part.abs_tol
-    return value * 1.2
-
-
 @pytest.mark.parametrize("exercise_id", PARAMETERISED)
 def test_200_variants_grade_the_reference_right_and_a_perturbed_answer_wrong(exercise_id):
     e = EXERCISES[exercise_id]
@@ -197,7 +190,7 @@ def test_200_variants_grade_the_reference_right_and_a_perturbed_answer_wrong(exe
         result = check(exercise_id, answers, seed=seed)
         assert result.correct, (seed, str(result))
         for part in e.parts:
-            wrong = check(exercise_id, {part.name: _perturbed(part, answers[part.name])},
+            wrong = check(exercise_id, {part.name: wrong_answer(part, answers[part.name])},
                           seed=seed)
             assert not wrong.parts[0].correct, (seed, part.name)
         # the book's answer is not the student's: the seed reaches the checker
