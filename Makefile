@@ -59,7 +59,6 @@ FORCE:
 $(BOOK_STAMP): $(STAMP) $(BOOK_INPUTS) $(BOOK_FILES)
 	rm -f _build/.book-built-live*
 ifeq ($(LIVE),0)
-	mkdir -p _build
 	sed 's/^\(    live_book:\) true/\1 false/' _config.yml > _build/config-without-live.yml
 	$(BIN)/jupyter-book build . --config _build/config-without-live.yml --warningiserror --keep-going
 else

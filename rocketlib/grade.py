@@ -38,8 +38,10 @@ import os
 import sys
 import tomllib
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from importlib.metadata import version
 from pathlib import Path
+from types import MappingProxyType
 
 from rocketlib.exercises import EXERCISES, check, seed_for
 
@@ -145,15 +147,28 @@ def read_roster(path):
     return students
 
 
-@dataclass
+@dataclass(frozen=True)
 class Gradebook:
-    """The grades: points per student per part, the feedback and every file's fate."""
+    """The grades: points per student per part, the feedback and every file's fate.
+
+    Attributes
+    ----------
+    course : Course
+    students : Mapping[str, Student]
+        The roster.
+    points : Mapping
+        Student id -> {(exercise, part): 0 or 1}, for each student whose file was graded.
+    feedback : Mapping
+        Student id -> the lines of their feedback.
+    files : tuple
+        (file, student id or "", "graded" or "refused", detail) of every file read.
+    """
 
     course: Course
     students: Mapping[str, Student]
-    points: dict = field(default_factory=dict)  # student id -> {(exercise, part): 0 or 1}
-    feedback: dict = field(default_factory=dict)  # student id -> [lines]
-    files: list = field(default_factory=list)  # (file, student id or "", status, detail)
+    points: Mapping
+    feedback: Mapping
+    files: tuple
 
     def total(self, student_id):
         return sum(self.points.get(student_id, {}).values())
@@ -213,25 +228,25 @@ def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Stude
     >>> course = Course(name="demo", assessed=("P13.3",))
     >>> book = grade_class([], course=course, students={}, key="k", book_version="1.0.0")
     >>> book.files
-    []
+    ()
     """
-    book = Gradebook(course=course, students=dict(students))
+    points_of, feedback_of, files = {}, {}, []
     seen = {}
     for path in sorted(Path(p) for p in paths):
         try:
             student_id, version, answers = _read(path)
         except (OSError, ValueError) as error:
-            book.files.append((str(path), "", "refused", str(error)))
+            files.append((str(path), "", "refused", str(error)))
             continue
         if student_id not in students:
-            book.files.append((str(path), student_id, "refused", "not on the roster"))
+            files.append((str(path), student_id, "refused", "not on the roster"))
             continue
         if student_id in seen:
-            book.files.append((str(path), student_id, "refused",
+            files.append((str(path), student_id, "refused",
                                f"a second file of this student (graded: {seen[student_id]})"))
             continue
         if version != book_version:
-            book.files.append((str(path), student_id, "refused",
+            files.append((str(path), student_id, "refused",
                                f"book version {version!r}, not {book_version!r}"))
             continue
         seen[student_id] = str(path)
@@ -263,11 +278,13 @@ def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Stude
                 points[(exercise, part.name)] = int(bool(verdict and verdict.correct))
                 lines.append(f"{exercise}/{part.name}: "
                              + (verdict.message if verdict else "no answer"))
-        book.points[student_id] = points
-        book.feedback[student_id] = lines + [f"not graded: {p}" for p in problems]
-        book.files.append((str(path), student_id, "graded",
+        points_of[student_id] = points
+        feedback_of[student_id] = lines + [f"not graded: {p}" for p in problems]
+        files.append((str(path), student_id, "graded",
                            f"{len(problems)} answer(s) not graded" if problems else ""))
-    return book
+    return Gradebook(course=course, students=MappingProxyType(dict(students)),
+                     points=MappingProxyType(points_of), feedback=MappingProxyType(feedback_of),
+                     files=tuple(files))
 
 
 def _write_csv(path, header, rows):
@@ -343,8 +360,6 @@ def main(argv=None):
         students = read_roster(args.roster)
     except (OSError, ValueError) as error:
         parser.exit(2, f"rocketlib.grade: {error}\n")
-    from importlib.metadata import version
-
     paths = [p for s in args.submissions for p in (sorted(s.rglob("*.json")) if s.is_dir()
                                                     else [s])]
     book = grade_class(paths, course=course, students=students, key=key,
