@@ -7,7 +7,8 @@ only_build_toc_files: true
 exclude_patterns: [".venv", "_build", ".cache", ".github", "tests", "benchmarks", "rocketlib", ".pytest_cache", ".hypothesis", ".ruff_cache", "*.egg-info", "README.md", "LICENSE*", "**/.ipynb_checkpoints"]
 
 # The build executes the notebooks into _build/.jupyter_cache (re-run only when a notebook's
-# code changes); book/execution_status.md shows each run. nbval checks the committed outputs.
+# code changes; those the cache lacks run side by side first: book/_ext/parallel_execution.py);
+# book/execution_status.md shows each run. nbval checks the committed outputs.
 execute:
   execute_notebooks: cache
   timeout: 300
@@ -37,6 +38,7 @@ sphinx:
     - sphinx_exercise
     - sphinx-mathjax-offline  # MathJax 3 copied into _build/html/_static/mathjax: no CDN
   local_extensions:
+    parallel_execution: book/_ext  # a fresh build runs its uncached notebooks side by side
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     search_numbers: book/_ext  # the search finds "13.26": dotted numbers kept whole
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)

@@ -205,7 +205,9 @@ def test_the_lock_covers_every_package_in_the_environment():
 
 def test_the_makefile_installs_only_from_the_locks():
     makefile = (ROOT / "Makefile").read_text()
-    assert "pip install --quiet --require-hashes --no-deps -r $(LOCK)" in makefile
+    install = re.search(r"\$\(UV_PIP\) install (.*?) -r \$\(LOCK\)", makefile, re.S)
+    assert install and {"--no-config", "--require-hashes", "--no-deps"} <= set(install[1].split())
+    assert "-u UV_FIND_LINKS $(UV) pip" in makefile  # PyPI only, whose files the lock hashed
     assert "--no-deps --no-build-isolation -e ." in makefile
     assert "npm ci --ignore-scripts" in makefile
     assert "npm install " not in makefile.replace("npm install --package-lock-only", "")
