@@ -107,6 +107,12 @@ else
 	$(BIN)/python $(PROSE_CHECK) book rocketlib
 endif
 
+# The tests by layer (CONTRIBUTING.md): tests/unit, one file per rocketlib module; tests/chapter,
+# the chapter's printed numbers; tests/book, the book's sources and its build tooling. These run
+# without a build. tests/build (the built book and the student edition), tests/browser and
+# tests/pdf need theirs, and run after it.
+SOURCE_TESTS := tests/unit tests/chapter tests/book
+
 # The unit tests, and the numpydoc Examples of every rocketlib module run as doctests.
 # The live book's verified runtime in .cache/live (the book needs it too): fetched before the
 # unit tests, whose supply-chain tests check it. Without the registries the book is built
@@ -115,7 +121,7 @@ live-runtime: $(STAMP)
 	-$(BIN)/python book/_ext/live/runtime.py fetch
 
 unit: $(STAMP) live-runtime
-	$(BIN)/python -m pytest $(XDIST) tests --ignore=tests/book --ignore=tests/browser --ignore=tests/pdf
+	$(BIN)/python -m pytest $(XDIST) $(SOURCE_TESTS)
 	$(BIN)/python -m pytest --doctest-modules rocketlib -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
@@ -132,7 +138,7 @@ endif
 check-book: book
 
 check-student: book book-student
-	$(BIN)/python -m pytest $(XDIST) tests/book
+	$(BIN)/python -m pytest $(XDIST) tests/build
 
 browser: book $(NPM_STAMP)
 ifeq ($(wildcard $(CHROMIUM)),)
@@ -207,8 +213,7 @@ ifeq ($(shell command -v node),)
 	@echo "SKIPPED the unit tests under Pyodide: node is not installed"
 else
 	$(BIN)/python book/_ext/live/runtime.py assemble $(LIVE_TEST_RUNTIME) --tests
-	node tests/pyodide/run_tests.mjs $(LIVE_TEST_RUNTIME) tests --ignore=tests/book \
-		--ignore=tests/browser --ignore=tests/pdf -q
+	node tests/pyodide/run_tests.mjs $(LIVE_TEST_RUNTIME) tests/unit tests/chapter -q
 endif
 
 # The live path before issue 16 made it light (benchmarks/live_baseline.py rebuilds it from
@@ -221,14 +226,14 @@ LIVE_BASELINE_DIR := .cache/live/baseline
 BENCH_ROUNDS ?= 3
 bench-live: $(STAMP)
 	$(BIN)/python book/_ext/live/runtime.py assemble $(LIVE_TEST_RUNTIME) --tests
-	$(BIN)/python benchmarks/live_baseline.py $(LIVE_BASELINE) $(LIVE_BASELINE_DIR)
+	PYTHONPATH=book/_ext $(BIN)/python benchmarks/live_baseline.py $(LIVE_BASELINE) $(LIVE_BASELINE_DIR)
 	node benchmarks/bench_pyodide.mjs $(LIVE_TEST_RUNTIME) --old $(LIVE_BASELINE_DIR) \
 		--rounds $(BENCH_ROUNDS)
 
 # The same two live paths in headless Chromium, on the built book: click -> live figure cold,
 # reload, next page, second figure; slider -> new image; the bytes a click fetches.
 bench-live-browser: book
-	LIVE_BASELINE=$(LIVE_BASELINE) PYTHONPATH=tools $(BIN)/python benchmarks/bench_live_browser.py
+	LIVE_BASELINE=$(LIVE_BASELINE) PYTHONPATH=tools:book/_ext $(BIN)/python benchmarks/bench_live_browser.py
 
 # The lock and install tool, uv, pinned by the hashes of its wheels (tools/uv.txt), in its
 # own venv (the one pip install of the build).

@@ -43,7 +43,7 @@ sphinx:
     search_numbers: book/_ext  # the search finds "13.26": dotted numbers kept whole
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
-    # upstream issue and when it can go (tests/test_patches.py checks)
+    # upstream issue and when it can go (tests/book/test_patches.py checks)
     unique_scripts: book/_ext/patches  # Sphinx 7.4 writes some inline scripts twice: a console error
     single_page: book/_ext/patches  # `make pdf`: the single-page build renders what the HTML one does
     gated_solutions: book/_ext/patches  # hide_solutions also removes gated solutions (make book-student)

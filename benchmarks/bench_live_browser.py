@@ -34,17 +34,15 @@ import time
 from functools import partial
 from pathlib import Path
 
+import chromium  # tools/chromium.py: make puts tools/ and book/_ext on PYTHONPATH
+import live_baseline  # beside this script, so on the path as Python starts it
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
 
+from rocketlib.widgets import EXPLORERS
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-import chromium  # noqa: E402  (tools/chromium.py: make puts tools/ on PYTHONPATH)
-import live_baseline  # noqa: E402
-
-from rocketlib.widgets import EXPLORERS  # noqa: E402
 
 HTML = ROOT / "_build" / "html"
 PAGES = {"fig-13-3": "book/13_4_rocket_performance.html",

@@ -27,10 +27,9 @@ import tarfile
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from live import runtime  # book/_ext/live: make puts book/_ext on PYTHONPATH
 
-from live import runtime  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 SCRIPTS = ("live.js", "live.css", "worker.js", "host.py")
 # What the old worker loaded (its pins.toml [book]): these and their closure

@@ -5,7 +5,7 @@ An explicit Runge-Kutta method of order 8 with 12 stages, error estimators of or
 and 3, and a dense output of order 7 that takes three more stages (E. Hairer,
 S. P. Norsett, G. Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., Sec.
 II.10). The values are those of Hairer's Fortran code ``dop853.f``, as scipy's
-``solve_ivp(method="DOP853")`` uses them too (tests/test_trajectory.py compares the two
+``solve_ivp(method="DOP853")`` uses them too (tests/unit/test_trajectory.py compares the two
 tables number for number). They are written out here so that a flight does not import
 ``scipy.integrate``, one of the slowest imports of the live book's start in the reader's
 browser.

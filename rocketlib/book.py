@@ -28,6 +28,7 @@ import numbers
 
 import numpy as np
 
+from rocketlib.examples import Printed
 from rocketlib.tables import formatted, table
 
 __all__ = ["display_math", "glue_exercises", "glue_numbers", "latex_number", "printed_vs_ours",
@@ -232,17 +233,11 @@ def printed_vs_ours(rows):
     """
     out = []
     for quantity, printed, ours, fmt, *unit in rows:
-        text = str(printed)
-        if unit:
-            last_digit = unit[0]
-        elif getattr(printed, "resolution", None) is not None:
-            last_digit = printed.resolution
-        else:
-            last_digit = 10.0 ** -len(text.partition(".")[2])
-        diff = ours - float(text.replace(",", ""))
-        agrees = abs(diff) <= 0.5 * last_digit * (1 + 1e-9)
-        out.append((quantity, text, formatted(ours, fmt),
-                    "agrees" if agrees else f"off by {formatted(diff, '+' + fmt)}"))
+        if unit or not isinstance(printed, Printed):
+            printed = Printed(str(printed), last_digit=unit[0] if unit else None)
+        diff = ours - printed.value
+        out.append((quantity, printed.text, formatted(ours, fmt), "agrees"
+                    if printed.agrees(ours) else f"off by {formatted(diff, '+' + fmt)}"))
     return table(("quantity", "chapter", "rocketlib", "to the printed digits"), out)
 
 

@@ -113,6 +113,30 @@ class Printed:
             return self.last_digit
         return 10.0 ** -len(self.text.partition(".")[2])
 
+    def agrees(self, value: float, *, halves: float = 1) -> bool:
+        """Whether ``value`` shows as this number: within half a unit of its last digit.
+
+        The one judgement of ours against the chapter's printed digits, for the book's
+        tables and the tests alike. A value exactly half-way rounds either way, so it
+        agrees.
+
+        Parameters
+        ----------
+        value : float
+            Our value, in the unit named by the printed number's key.
+        halves : float
+            How many half-units of the last digit are allowed: 2 where the chapter
+            itself rounds in a way of its own (truncates, or rounds an intermediate).
+
+        Examples
+        --------
+        >>> Printed("5.737").agrees(5.7374), Printed("5.737").agrees(5.7376)
+        (True, False)
+        >>> Printed("7.928").agrees(7.92850, halves=2)
+        True
+        """
+        return abs(value - self.value) <= halves * 0.5 * self.resolution * (1 + 1e-9)
+
     def __str__(self) -> str:
         return self.text
 

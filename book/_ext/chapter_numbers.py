@@ -15,7 +15,7 @@ math and numfig options of Sphinx 7.4.7, the version Jupyter Book 1.x runs, nor 
 display equation's number is always a counter (``math_numfig`` and ``math_number_all``
 change only how it counts; a label is never the number shown), and ``numfig`` numbers
 figures together with tables and code blocks, with no switch for figures alone. There is
-no upstream fix to wait for; the test ``tests/book/test_equation_numbers.py`` checks the
+no upstream fix to wait for; the test ``tests/build/test_equation_numbers.py`` checks the
 built pages, so an upgrade that breaks this shows there.
 """
 

@@ -8,7 +8,7 @@ come from :mod:`rocketlib.examples`.
 
 Most exercises have per-student variants: their data are ``parameters``, the
 question a template, and ``answer_range`` states where every variant's answers lie
-(tests/test_variants.py checks it over 1,000 seeds each). These keep one statement:
+(tests/unit/test_variants.py checks it over 1,000 seeds each). These keep one statement:
 
 * E13.2.2 and E13.4.5: their one datum is in the title or is a named launch site;
 * E13.3.3 and E13.6.2: they reuse another exercise's data without restating them;

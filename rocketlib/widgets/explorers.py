@@ -26,7 +26,7 @@ from rocketlib.widgets.model import Control, Explorer
 
 # The range of the logarithmic pitchover slider, in 90 deg - gamma_0 [deg]: from nearly
 # straight up (the number box reaches 90 deg exactly) to a pitchover 80 deg off vertical,
-# beyond where any vehicle the sliders can set up falls back (tests/test_widgets.py).
+# beyond where any vehicle the sliders can set up falls back (tests/unit/test_widgets.py).
 TILT_RANGE_DEG = (1e-3, 80.0)
 
 

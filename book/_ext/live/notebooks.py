@@ -16,7 +16,7 @@ module turns an executed notebook into one that a reader can open anywhere:
 Code cells keep their outputs from the book's own execution; cells tagged
 ``remove-cell`` are dropped. Those hold only the glue calls that feed the book's
 prose, so a reader notebook has no build plumbing and runs top to bottom without
-them (tests/book/test_reader_notebooks.py runs every one).
+them (tests/build/test_reader_notebooks.py runs every one).
 """
 
 from __future__ import annotations

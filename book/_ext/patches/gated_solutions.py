@@ -15,7 +15,7 @@ start directive is suppressed (hide_solutions or :hidden:)"), open; unchanged in
 release up to 1.2.1, the one pinned here (requirements.lock).
 
 Remove when: a sphinx-exercise release fixes #89; delete this file and its line in
-_config.yml, then check with `make book-student` and ``pytest tests/book`` that no label
+_config.yml, then check with `make book-student` and ``pytest tests/build`` that no label
 from inside a solution is left in ``objects.inv`` (if one is, keep
 ``forget_removed_targets``).
 """

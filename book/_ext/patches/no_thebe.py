@@ -15,7 +15,7 @@ configuration on every page.
 
 Remove when: the book moves to a Jupyter Book that can leave an extension out; delete this
 file and its line in _config.yml, and check that no page's HTML mentions thebe
-(tests/book/test_page_assets.py).
+(tests/build/test_page_assets.py).
 """
 
 from sphinx.application import Sphinx

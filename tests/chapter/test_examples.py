@@ -52,12 +52,11 @@ def assert_printed(name, ours):
     for key, p in printed.items():
         if (name, key) in NOT_OURS:
             continue
-        slack = 2 if (name, key) in CHAPTER_ROUNDING else 1
-        half = 0.5 * p.resolution * (1 + 1e-9)  # a value exactly half-way rounds either way
         if (name, key) in CHAPTER_SLIPS:
-            assert ours[key] != pytest.approx(p.value, abs=2 * half), (name, key)
+            assert not p.agrees(ours[key], halves=2), (name, key)
         else:
-            assert ours[key] == pytest.approx(p.value, abs=slack * half), (name, key)
+            assert p.agrees(ours[key], halves=2 if (name, key) in CHAPTER_ROUNDING else 1), (
+                name, key)
 
 
 def test_example_13_2():
@@ -146,12 +145,12 @@ def test_problems_13_4_and_13_5():
 
 
 def test_example_13_3_states_a_burn_time_its_data_do_not_give():
-    # the printed program output is tested against our ascent in test_trajectory.py; the
+    # the printed program output is tested against our ascent in test_example_13_3.py; the
     # statement's t_bo = 260 s is not what Eq. (13.25) gives, 238.776 s as the program prints
     # (for its T = 1.4 m0 g0; the same printed mapping)
     v = ex.EXAMPLE_13_3_PROGRAM
     t_bo = burn_time(v.isp, mass_ratio=v.mass_ratio, thrust_to_weight=v.thrust_to_weight)
-    assert t_bo == pytest.approx(v.printed["burn time [s]"].value, abs=5e-4)
+    assert v.printed["burn time [s]"].agrees(t_bo)
     assert v.printed["burn time in the statement [s]"].value - t_bo > 20
 
 

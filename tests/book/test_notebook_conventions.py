@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-BOOK = Path(__file__).resolve().parents[1] / "book"
+BOOK = Path(__file__).resolve().parents[2] / "book"
 NOTEBOOKS = sorted(BOOK.glob("*.ipynb"))
 
 
@@ -56,7 +56,7 @@ def _is_literal(node):
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
 def test_printed_values_come_from_the_examples(path):
     # a name for the chapter's printed values is never given typed numbers: they are data
-    # of rocketlib.examples (the `printed` of each example), which tests/test_examples.py
+    # of rocketlib.examples (the `printed` of each example), which tests/chapter/test_examples.py
     # checks against our own results
     for source in cells(path, "code"):
         for node in ast.walk(ast.parse(source)):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-BOOK = Path(__file__).resolve().parents[1] / "book"
+BOOK = Path(__file__).resolve().parents[2] / "book"
 
 OBJECTIVES = "Learning objectives"
 OBJECTIVES_LEAD = "After this page you can"

@@ -31,7 +31,7 @@ from rocketlib.exercises import EXERCISES
 
 MAX_CODE_LINE = 70  # characters: the book's code blocks cut longer lines
 
-BOOK = Path(__file__).resolve().parent.parent / "book"
+BOOK = Path(__file__).resolve().parents[2] / "book"
 SECTIONS = sorted({exercise.section for exercise in EXERCISES.values()})
 LABEL = re.compile(r"^:label:\s*(\S+)\s*$", re.M)
 EXERCISE_BOX = re.compile(r"^(`{3,}|:{3,})\{exercise\}(.*)$", re.M)

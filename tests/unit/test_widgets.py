@@ -41,7 +41,7 @@ from rocketlib.widgets import (
     stage_count_explorer,
 )
 
-BOOK = Path(__file__).resolve().parents[1] / "book"
+BOOK = Path(__file__).resolve().parents[2] / "book"
 # registry id -> (its Jupyter function, its figure function, parameters held fixed,
 # controls that are not parameters of the figure function)
 CASES = {

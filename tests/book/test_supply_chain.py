@@ -20,7 +20,7 @@ import pytest
 pytest.importorskip("sphinx")  # build-time code and the build's own environment (not Pyodide)
 from live import notices, runtime  # noqa: E402  (book/_ext: pytest's pythonpath, pyproject.toml)
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LOCK = ROOT / "requirements.lock"
 NPM = ROOT / "tools" / "npm"
 

@@ -1,4 +1,8 @@
-"""Section 13.2 and Example 13.3: the equations of motion and the gravity turn."""
+"""Section 13.2 and Example 13.3: the equations of motion and the gravity turn.
+
+The chapter's printed output of Example 13.3 is met in tests/chapter/test_example_13_3.py;
+here the flight is checked against the equations, an independent reference and its limits.
+"""
 
 import dataclasses
 import math
@@ -8,7 +12,6 @@ import pytest
 from gravity_turn_reference import reference_gravity_turn
 
 from rocketlib import (
-    ATM,
     G0,
     GravityTurnResult,
     InfeasibleDesignError,
@@ -26,27 +29,6 @@ from rocketlib.examples import EXAMPLE_13_3, EXAMPLE_13_3_PROGRAM
 # (68,000.08 kg, 4.99999 m, T = 1.4 m0 g0): rocketlib.examples.
 EXAMPLE = EXAMPLE_13_3.vehicle_inputs()
 PROGRAM = EXAMPLE_13_3_PROGRAM.vehicle_inputs()
-
-# The chapter's printed output of Example 13.3: value and the unit of its last printed digit,
-# keyed like GravityTurnResult.in_chapter_units().
-# (EXAMPLE_13_3.printed also has the two max-q figures the text quotes with Fig. 13.3.)
-PROGRAM_OUTPUT = ("burn time [s]", "max q [atm]", "time of max q [min]", "speed at max q [km/s]",
-                  "altitude at max q [km]", "Mach number at max q", "burnout speed [km/s]",
-                  "burnout flight-path angle [deg]", "burnout altitude [km]",
-                  "burnout downrange [km]", "drag loss [km/s]", "gravity loss [km/s]")
-PRINTED = {key: (EXAMPLE_13_3.printed[key].value, EXAMPLE_13_3.printed[key].resolution)
-           for key in PROGRAM_OUTPUT}
-
-
-def test_in_chapter_units_has_the_lines_of_the_program_output():
-    r = simulate_gravity_turn(**PROGRAM, integrator="rkf45")
-    assert tuple(r.in_chapter_units()) == PROGRAM_OUTPUT
-
-
-def test_flight_path_angle_rate_example_in_13_2():
-    # Section 13.2: gamma = 85 deg, v = 110 m/s, h = 2 km gives dgamma/dt = -0.44 deg/s
-    rate = flight_path_angle_rate(110.0, gamma_deg=85.0, altitude=2e3)
-    assert rate == pytest.approx(-0.44, abs=0.005)
 
 
 def test_flight_path_angle_rate_vanishes_at_circular_speed_and_vertical():
@@ -72,40 +54,6 @@ def test_gravity_eq_1_36():
     assert gravity(6378e3) == pytest.approx(G0 / 4, rel=1e-15)
 
 
-@pytest.mark.parametrize("key", PRINTED)
-def test_rkf45_reproduces_every_printed_value_of_example_13_3(key):
-    # Chapter 13, Example 13.3 output table, with the program's own inputs: every value to
-    # half a unit of its last printed digit.
-    ours = simulate_gravity_turn(**PROGRAM, integrator="rkf45").in_chapter_units()[key]
-    printed, unit = PRINTED[key]
-    assert ours == pytest.approx(printed, abs=0.5 * unit)
-
-
-def test_rkf45_with_the_rounded_inputs_of_the_text():
-    # With the example text's rounded inputs (68,000 kg, 933.913 kN, 5 m) the same program
-    # lands within a few units of the last printed digit: the burn time (m0 0.08 kg lighter)
-    # within one, the altitude, the most sensitive, within 5 m of 110.324 km.
-    ours = simulate_gravity_turn(**EXAMPLE, integrator="rkf45").in_chapter_units()
-    slack = {"burn time [s]": 1, "burnout altitude [km]": 5, "burnout downrange [km]": 3}
-    for key, (printed, unit) in PRINTED.items():
-        assert ours[key] == pytest.approx(printed, abs=slack.get(key, 0.5) * unit), key
-
-
-def test_text_of_example_13_3():
-    # "q_max = 15.8 kPa (0.156 atm) occurs 66.6 s into the flight at an altitude of 9.42 km
-    # and a speed of 0.302 km/s (Mach 1)"; at burnout 110.3 km and 5.737 km/s.
-    r = simulate_gravity_turn(**PROGRAM, integrator="rkf45")
-    # 15.8 kPa is the rounded 0.156 atm times 101.3 kPa; q_max itself is 15.85 kPa.
-    assert round(r.max_q / ATM, 3) * 101.3 == pytest.approx(15.8, abs=0.05)
-    assert r.max_q / 1e3 == pytest.approx(15.85, abs=0.005)
-    assert r.max_q_time == pytest.approx(66.6, abs=0.05)
-    assert r.max_q_altitude / 1e3 == pytest.approx(9.42, abs=0.005)
-    assert r.max_q_mach == pytest.approx(1.0, abs=0.05)
-    assert r.burnout_altitude / 1e3 == pytest.approx(110.3, abs=0.05)
-    # "the drag loss is much less than the gravity loss"
-    assert r.drag_loss < r.gravity_loss / 4
-
-
 @pytest.mark.parametrize("inputs", [EXAMPLE, PROGRAM], ids=["text", "program"])
 def test_adaptive_matches_the_independent_cartesian_reference(inputs):
     # The converged solution against Newton's law integrated in Cartesian coordinates
@@ -125,16 +73,6 @@ def test_adaptive_max_q_is_the_maximum_of_the_continuous_solution():
     assert r.max_q == pytest.approx(q_ref.max(), rel=1e-6)
     assert r.max_q_time == pytest.approx(around[np.argmax(q_ref)], abs=2e-3)
     assert r.max_q == pytest.approx(q(r.max_q_time)[0], rel=1e-7)
-
-
-def test_adaptive_agrees_with_the_chapter_where_the_chapter_converged():
-    # Example 13.3: the burnout speed and both losses are insensitive to the integration error
-    # of the chapter's program; the converged values agree with its printed digits.
-    ours = simulate_gravity_turn(**PROGRAM).in_chapter_units()
-    for key in ("burn time [s]", "burnout speed [km/s]", "drag loss [km/s]",
-                "gravity loss [km/s]", "max q [atm]"):
-        printed, unit = PRINTED[key]
-        assert ours[key] == pytest.approx(printed, abs=0.5 * unit * 2), key
 
 
 def test_losses_close_the_rocket_equation_13_26():

@@ -16,7 +16,7 @@ from pathlib import Path
 import rocketlib
 from rocketlib import constants
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PAGES = [ROOT / "book" / "api.md", *sorted((ROOT / "book" / "api").glob("*.md"))]
 DIRECTIVE = re.compile(r"^\.\. auto(function|class|exception|data|module):: (\S+)", re.MULTILINE)
 MODULES = {"rocketlib", "rocketlib.constants", "rocketlib.examples", "rocketlib.figures",

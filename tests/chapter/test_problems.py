@@ -248,9 +248,7 @@ def test_problem_13_3_empty_mass():
     assert r.empty_mass == pytest.approx(3500 / (4 - n), rel=1e-12)
     assert r.empty_mass == pytest.approx(2502, abs=0.5)
     printed = PROBLEM_13_3.printed["empty mass [kg]"]
-    assert round_trip_vehicle(**{**tug, "isp": 430}).empty_mass == pytest.approx(
-        printed.value, abs=0.5 * printed.resolution
-    )
+    assert printed.agrees(round_trip_vehicle(**{**tug, "isp": 430}).empty_mass)
 
 
 def test_round_trip_legs_satisfy_the_rocket_equation():

@@ -12,7 +12,7 @@ import pytest
 
 yaml = pytest.importorskip("yaml")  # PyYAML is not in Pyodide (make unit-pyodide)
 
-WORKFLOW = Path(__file__).resolve().parents[1] / ".github" / "workflows" / "book.yml"
+WORKFLOW = Path(__file__).resolve().parents[2] / ".github" / "workflows" / "book.yml"
 FLOW = yaml.safe_load(WORKFLOW.read_text(encoding="utf-8"))
 BUILD = FLOW["jobs"]["build"]
 STEPS = BUILD["steps"] + FLOW["jobs"]["deploy"]["steps"]

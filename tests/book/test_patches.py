@@ -17,7 +17,7 @@ import pytest
 
 yaml = pytest.importorskip("yaml")  # the build's configuration (PyYAML is not in Pyodide)
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PATCHES = ROOT / "book" / "_ext" / "patches"
 CONFIG_TEXT = (ROOT / "_config.yml").read_text(encoding="utf-8")
 CONFIG = yaml.safe_load(CONFIG_TEXT)
