@@ -41,6 +41,7 @@ sphinx:
     parallel_execution: book/_ext  # a fresh build runs its uncached notebooks side by side
     chapter_numbers: book/_ext  # equations "(13.38)", "(b)" by label; no Sphinx "Fig. 1"
     search_numbers: book/_ext  # the search finds "13.26": dotted numbers kept whole
+    reader_notebooks: book/_ext  # _build/notebooks: the pages as plain notebooks, for the download buttons
     live: book/_ext  # live Figs 13.3, 13.4, 13.8: rocketlib under Pyodide in the browser (book/_ext/live)
     # book/_ext/patches: workarounds of upstream bugs, each file headed by what it fixes, the
     # upstream issue and when it can go (tests/book/test_patches.py checks)

@@ -38,6 +38,11 @@ from rocketlib.constants import G0
 from rocketlib.staging import Stage
 
 __all__ = [
+    "CAPSTONE_DIAMETER",
+    "CAPSTONE_THRUST_TO_WEIGHT",
+    "KOUROU_LATITUDE_DEG",
+    "P13_2_DIAMETER",
+    "P13_2_THRUST_TO_WEIGHT",
     "EXAMPLE_13_2",
     "EXAMPLE_13_3",
     "EXAMPLE_13_3_PROGRAM",
@@ -998,4 +1003,43 @@ PROBLEM_13_5 = ConstrainedExtremumProblem(
 The chapter lists three values: 0.1716 at (0.2929, -0.7071), 5.828 at (1.707, 0.7071)
 and 0 at (0, 0) and (1, -1). Along the circle the first is a local maximum (the key
 "z local max"), the second the largest value and 0 the smallest.
+"""
+
+
+# ---------------------------------------------------------------------------------------------
+# Beyond the chapter: the choices of the page "To orbit" (book/to_orbit.ipynb)
+# ---------------------------------------------------------------------------------------------
+# The chapter sizes Example 13.7's stages and budgets Problem 13.2's orbit, but flies neither:
+# it gives them no engines and no size. Flying them needs these, each a choice of the course.
+
+CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
+"""Thrust over ignition weight of Example 13.7's three stages, as "To orbit" flies them.
+
+Source: the course's choice. The first stage lifts off as Example 13.3's vehicle does (1.4,
+the chapter's program); the upper stages ignite nearly level and fast, where thrust below
+their weight still accelerates them (1.0, 0.8), as upper stages commonly do.
+"""
+
+CAPSTONE_DIAMETER = 3.0
+"""One diameter for all of Example 13.7's vehicle on "To orbit" [m], for its drag.
+
+Source: the course's choice, one round size for the whole stack (the chapter gives Example
+13.7 no dimensions). It sets the drag area with Example 13.3's drag coefficient.
+"""
+
+P13_2_THRUST_TO_WEIGHT = (1.4, 1.2)
+"""Thrust over ignition weight of Problem 13.2's two stages at its printed payload.
+
+Source: the course's choice for exercise EO.1 (the chapter gives the problem no engines);
+the thrusts are kept for every payload tried.
+"""
+
+P13_2_DIAMETER = 8.0
+"""One diameter for Problem 13.2's vehicle [m] (exercise EO.1). Source: the course's choice."""
+
+KOUROU_LATITUDE_DEG = 5.2
+"""Latitude of the Guiana Space Centre at Kourou [deg north], for E13.4.5 and EO.3.
+
+Source: the site's geography (5.2 deg N), the launch site near the equator the exercises
+set against Kennedy's 28.5 deg.
 """

@@ -26,8 +26,13 @@ from scipy.optimize import brentq
 from rocketlib.ascent import fly_to_orbit
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
+    CAPSTONE_DIAMETER,
+    CAPSTONE_THRUST_TO_WEIGHT,
     EXAMPLE_13_3,
     EXAMPLE_13_7,
+    KOUROU_LATITUDE_DEG,
+    P13_2_DIAMETER,
+    P13_2_THRUST_TO_WEIGHT,
     PROBLEM_13_1,
     PROBLEM_13_2,
     PROBLEM_13_3,
@@ -415,7 +420,7 @@ def _e13_4_5():
         dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
         return payload_for_delta_v(dv, PROBLEM_13_2.stages)
 
-    return {"payload_gain": payload(5.2) - payload(PROBLEM_13_2.latitude_deg)}
+    return {"payload_gain": payload(KOUROU_LATITUDE_DEG) - payload(PROBLEM_13_2.latitude_deg)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -777,15 +782,8 @@ def _e13_6_3():
 # Beyond the chapter: the page "To orbit" (book/to_orbit.ipynb), section "orbit"
 # ---------------------------------------------------------------------------------------------
 
-# The capstone's own choices, which the chapter does not make: each stage's thrust over the
-# weight it ignites with, and one diameter for the whole vehicle.
-CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
-CAPSTONE_DIAMETER = 3.0  # m
-# The same kind of choice for Problem 13.2's own two stages (exercise EO.1): the thrusts at
-# its printed payload, kept for every payload, and its diameter.
-P13_2_THRUST_TO_WEIGHT = (1.4, 1.2)
-P13_2_DIAMETER = 8.0  # m
-KOUROU_LATITUDE_DEG = 5.2  # as in E13.4.5
+# The capstone's own choices (thrusts, diameters, Kourou), which the chapter does not make,
+# are in rocketlib.examples with their sources.
 
 
 def _capstone_sizing(**change):

@@ -19,7 +19,8 @@ import pytest
 pytest.importorskip("sphinx")  # the extension is build-time code (not in Pyodide)
 pytest.importorskip("nbformat")
 import live  # noqa: E402  (book/_ext: pytest's pythonpath, pyproject.toml)
-from live import lite, notebooks, runtime  # noqa: E402
+import reader_notebooks as notebooks  # noqa: E402
+from live import lite, runtime  # noqa: E402
 
 CACHE = runtime.CACHE
 LOCK = CACHE / "core" / "pyodide-lock.json"

@@ -16,9 +16,8 @@
 * On every notebook page it puts a ``data-live-notebook`` link that opens the page's
   reader notebook in JupyterLite (``lite.py``, built into ``_lite/``), where Run All
   works in the browser and ``rocketlib.exercises.check()`` answers.
-* It writes the reader notebooks (``notebooks.py``: no raw MyST, glued numbers as
-  values; no solutions in the student edition) beside the HTML, in
-  ``<outdir>/../notebooks/``, and makes the pages' download buttons serve them.
+* JupyterLite serves the reader notebooks (no raw MyST, glued numbers as values; no
+  solutions in the student edition) that the ``reader_notebooks`` extension writes.
 
 Where the runtime cannot be fetched (no registry), the book builds without the live
 parts and says so; no button is inserted. A file that does not match its pinned hash
@@ -37,7 +36,7 @@ from sphinx.util import logging
 
 from rocketlib.widgets import EXPLORERS
 
-from . import lite, notebooks, notices, runtime
+from . import lite, notices, runtime
 
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
@@ -125,29 +124,10 @@ def _page(app, pagename, templatename, context, doctree):
         app.add_css_file("live/live.css")
 
 
-def _reader_notebooks(app):
-    """Reader notebooks of every notebook page, and the download buttons pointed at them."""
-    env = app.env
-    docs = [d for d in env.found_docs if str(env.doc2path(d)).endswith(".ipynb")]
-    titles = {d.rsplit("/", 1)[-1]: env.titles[d].astext() for d in docs if d in env.titles}
-    outdir = Path(app.outdir)
-    written = notebooks.write_reader_notebooks(
-        outdir.parent / "jupyter_execute", docs, outdir.parent / "notebooks",
-        student=bool(getattr(app.config, "hide_solutions", False)), titles=titles)
-    for doc in docs:
-        source = outdir / "_sources" / f"{doc}.ipynb"
-        reader = outdir.parent / "notebooks" / f"{doc.rsplit('/', 1)[-1]}.ipynb"
-        if source.exists() and reader.exists():
-            shutil.copy2(reader, source)
-    return written
-
-
 def _finish(app, exception):
     if exception is not None or app.builder.name != "html":
         return
-    written = _reader_notebooks(app)
-    where = Path(app.outdir).parent / "notebooks"
-    logger.info(f"live book: {len(written)} reader notebooks in {where}")
+    written = app.reader_notebooks  # reader_notebooks' handler has run (priority 400)
     if not app.live_ok:
         return
     dest = Path(app.outdir) / "_static" / "live"
@@ -170,6 +150,7 @@ def _finish(app, exception):
 def setup(app):
     # False: the book without its live parts (no button, no runtime, no JupyterLite)
     app.add_config_value("live_book", True, "env", [bool])
+    app.setup_extension("reader_notebooks")  # what JupyterLite serves
     app.connect("builder-inited", _init)
     app.connect("env-get-outdated", _outdated)
     app.connect("doctree-resolved", _insert)

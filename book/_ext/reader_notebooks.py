@@ -1,4 +1,10 @@
-"""Reader notebooks: the book's pages as notebooks that read cleanly in any Jupyter.
+"""Sphinx extension: the book's pages as notebooks that read cleanly in any Jupyter.
+
+When an HTML build finishes, it writes the reader notebook of every notebook page into
+``<outdir>/../notebooks/`` (``_build/notebooks``; with every solution removed in the student
+edition, whose build sets ``hide_solutions``) and points the pages' download buttons at
+them, so a reader downloads the same notebook that ``make lab`` and JupyterLite (the live
+extension, which runs after this one) serve. ``app.reader_notebooks`` lists what it wrote.
 
 The source notebooks are written in MyST for the book: numbers come from ``glue``,
 equations are referred to by ``{eq}`` roles and exercises sit in ``:::{exercise}``
@@ -25,9 +31,13 @@ import ast
 import copy
 import json
 import re
+import shutil
 from pathlib import Path
 
 import nbformat
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
 
 _ROLE = re.compile(r"\{(?P<role>[a-z:-]+)\}`(?P<body>[^`]*)`")
 _FENCE_OPEN = re.compile(r"^(?P<fence>:{3,}|`{3,})\{(?P<name>[\w:-]+)\}\s*(?P<arg>.*)$")
@@ -243,3 +253,32 @@ def write_reader_notebooks(executed_dir: Path, docnames, out_dir: Path, *, stude
         target.write_text(nbformat.writes(node), encoding="utf-8")
         written.append(target)
     return written
+
+
+def _write(app, exception):
+    """Reader notebooks of every notebook page, and the download buttons pointed at them."""
+    app.reader_notebooks = []
+    if exception is not None or app.builder.name != "html":
+        return
+    env = app.env
+    docs = [d for d in env.found_docs if str(env.doc2path(d)).endswith(".ipynb")]
+    titles = {d.rsplit("/", 1)[-1]: env.titles[d].astext() for d in docs if d in env.titles}
+    outdir = Path(app.outdir)
+    where = outdir.parent / "notebooks"
+    app.reader_notebooks = write_reader_notebooks(
+        outdir.parent / "jupyter_execute", docs, where,
+        student=bool(getattr(app.config, "hide_solutions", False)), titles=titles)
+    for doc in docs:
+        source = outdir / "_sources" / f"{doc}.ipynb"
+        reader = where / f"{doc.rsplit('/', 1)[-1]}.ipynb"
+        if source.exists() and reader.exists():
+            shutil.copy2(reader, source)
+    logger.info(f"reader notebooks: {len(app.reader_notebooks)} in {where}")
+
+
+def setup(app):
+    app.reader_notebooks = []
+    # before the live extension's build-finished handler (priority 500), which puts them
+    # into JupyterLite
+    app.connect("build-finished", _write, priority=400)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
