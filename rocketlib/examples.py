@@ -38,11 +38,6 @@ from rocketlib.constants import G0
 from rocketlib.staging import Stage
 
 __all__ = [
-    "CAPSTONE_DIAMETER",
-    "CAPSTONE_THRUST_TO_WEIGHT",
-    "KOUROU_LATITUDE_DEG",
-    "P13_2_DIAMETER",
-    "P13_2_THRUST_TO_WEIGHT",
     "EXAMPLE_13_2",
     "EXAMPLE_13_3",
     "EXAMPLE_13_3_PROGRAM",
@@ -50,18 +45,23 @@ __all__ = [
     "EXAMPLE_13_5",
     "EXAMPLE_13_6",
     "EXAMPLE_13_7",
+    "KOUROU",
     "PROBLEM_13_1",
     "PROBLEM_13_2",
+    "PROBLEM_13_2_ENGINES",
     "PROBLEM_13_3",
     "PROBLEM_13_4",
     "PROBLEM_13_5",
     "PROBLEM_13_6",
     "SECTION_13_2_TURNING_RATE",
     "SECTION_13_5_SINGLE_STAGE_TO_ORBIT",
+    "TO_ORBIT_VEHICLE",
     "TYPICAL_VALUES",
     "ConstrainedExtremumProblem",
+    "FlightChoices",
     "FlightState",
     "GravityTurnVehicle",
+    "LaunchSite",
     "LaunchVehicle",
     "LineConstrainedExtremum",
     "OptimalStagingData",
@@ -1012,34 +1012,67 @@ and 0 at (0, 0) and (1, -1). Along the circle the first is a local maximum (the 
 # The chapter sizes Example 13.7's stages and budgets Problem 13.2's orbit, but flies neither:
 # it gives them no engines and no size. Flying them needs these, each a choice of the course.
 
-CAPSTONE_THRUST_TO_WEIGHT = (1.4, 1.0, 0.8)
-"""Thrust over ignition weight of Example 13.7's three stages, as "To orbit" flies them.
 
-Source: the course's choice. The first stage lifts off as Example 13.3's vehicle does (1.4,
-the chapter's program); the upper stages ignite nearly level and fast, where thrust below
-their weight still accelerates them (1.0, 0.8), as upper stages commonly do.
-"""
+@dataclass(frozen=True)
+class FlightChoices:
+    """What flying a chapter vehicle needs that the chapter leaves open.
 
-CAPSTONE_DIAMETER = 3.0
-"""One diameter for all of Example 13.7's vehicle on "To orbit" [m], for its drag.
+    Attributes
+    ----------
+    thrust_to_weight : tuple of float
+        Each stage's thrust over the weight it ignites with, first stage first.
+    diameter : float
+        One diameter for the whole vehicle [m], which sets its drag area.
+    source : str
+        Where the values come from.
+    printed : Mapping[str, Printed]
+        Empty: the chapter prints nothing of these.
+    """
 
-Source: the course's choice, one round size for the whole stack (the chapter gives Example
-13.7 no dimensions). It sets the drag area with Example 13.3's drag coefficient.
-"""
+    thrust_to_weight: tuple[float, ...]
+    diameter: float
+    source: str
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
 
-P13_2_THRUST_TO_WEIGHT = (1.4, 1.2)
-"""Thrust over ignition weight of Problem 13.2's two stages at its printed payload.
 
-Source: the course's choice for exercise EO.1 (the chapter gives the problem no engines);
-the thrusts are kept for every payload tried.
-"""
+TO_ORBIT_VEHICLE = FlightChoices(
+    thrust_to_weight=(1.4, 1.0, 0.8),
+    diameter=3.0,
+    source="the course's choice: the first stage lifts off as Example 13.3's vehicle does "
+           "(the chapter's program); the upper stages ignite nearly level and fast, where "
+           "a thrust below their weight still speeds them up, as upper stages commonly do",
+)
+"""Example 13.7's three stages as "To orbit" flies them to Problem 13.2's orbit."""
 
-P13_2_DIAMETER = 8.0
-"""One diameter for Problem 13.2's vehicle [m] (exercise EO.1). Source: the course's choice."""
+PROBLEM_13_2_ENGINES = FlightChoices(
+    thrust_to_weight=(1.4, 1.2),
+    diameter=8.0,
+    source="the course's choice for exercise EO.1: the thrusts at the printed payload, "
+           "kept for every payload tried",
+)
+"""Problem 13.2's two stages with engines and a size, for exercise EO.1."""
 
-KOUROU_LATITUDE_DEG = 5.2
-"""Latitude of the Guiana Space Centre at Kourou [deg north], for E13.4.5 and EO.3.
 
-Source: the site's geography (5.2 deg N), the launch site near the equator the exercises
-set against Kennedy's 28.5 deg.
-"""
+@dataclass(frozen=True)
+class LaunchSite:
+    """A launch site's latitude, with its source.
+
+    Attributes
+    ----------
+    latitude_deg : float
+        Geodetic latitude [deg], north positive.
+    source : str
+        Where the value comes from.
+    printed : Mapping[str, Printed]
+        Empty: the chapter prints nothing of it.
+    """
+
+    latitude_deg: float
+    source: str
+    printed: Mapping[str, Printed] = field(default_factory=lambda: MappingProxyType({}),
+                                           compare=False)
+
+
+KOUROU = LaunchSite(latitude_deg=5.2, source="the Guiana Space Centre's geography, 5.2 deg N")
+"""Kourou, the launch site near the equator that E13.4.5 and EO.3 set against Kennedy's."""

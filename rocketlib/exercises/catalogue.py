@@ -26,19 +26,17 @@ from scipy.optimize import brentq
 from rocketlib.ascent import fly_to_orbit
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
-    CAPSTONE_DIAMETER,
-    CAPSTONE_THRUST_TO_WEIGHT,
     EXAMPLE_13_3,
     EXAMPLE_13_7,
-    KOUROU_LATITUDE_DEG,
-    P13_2_DIAMETER,
-    P13_2_THRUST_TO_WEIGHT,
+    KOUROU,
     PROBLEM_13_1,
     PROBLEM_13_2,
+    PROBLEM_13_2_ENGINES,
     PROBLEM_13_3,
     PROBLEM_13_4,
     PROBLEM_13_5,
     PROBLEM_13_6,
+    TO_ORBIT_VEHICLE,
 )
 from rocketlib.exercises.model import Part
 from rocketlib.exercises.registry import exercise
@@ -420,7 +418,7 @@ def _e13_4_5():
         dv = launch_delta_v(**PROBLEM_13_2.launch_delta_v_inputs(latitude_deg=latitude_deg))
         return payload_for_delta_v(dv, PROBLEM_13_2.stages)
 
-    return {"payload_gain": payload(KOUROU_LATITUDE_DEG) - payload(PROBLEM_13_2.latitude_deg)}
+    return {"payload_gain": payload(KOUROU.latitude_deg) - payload(PROBLEM_13_2.latitude_deg)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -788,9 +786,9 @@ def _e13_6_3():
 
 def _capstone_sizing(**change):
     """The page's sizing (Example 13.7's stages for Problem 13.2's orbit) with ``change``."""
-    e, p = EXAMPLE_13_7, PROBLEM_13_2
+    e, p, v = EXAMPLE_13_7, PROBLEM_13_2, TO_ORBIT_VEHICLE
     inputs = dict(structural_ratio=e.structural_ratio, payload_mass=e.payload_mass,
-                  thrust_to_weight=CAPSTONE_THRUST_TO_WEIGHT, diameter=CAPSTONE_DIAMETER,
+                  thrust_to_weight=v.thrust_to_weight, diameter=v.diameter,
                   orbit_altitude=p.orbit_altitude, assumed_losses=p.losses,
                   launch_latitude_deg=p.latitude_deg, tolerance=1.0)
     inputs.update(change)
@@ -817,14 +815,15 @@ def _p13_2_vehicle():
     payload = p.printed["payload mass [kg]"].value
     above = [payload + math.fsum(s.loaded_mass for s in p.stages[i:])
              for i in range(len(p.stages))]
+    ratios = PROBLEM_13_2_ENGINES.thrust_to_weight
     return [dataclasses.replace(s, thrust=tw * m * G0)
-            for s, tw, m in zip(p.stages, P13_2_THRUST_TO_WEIGHT, above, strict=True)]
+            for s, tw, m in zip(p.stages, ratios, above, strict=True)]
 
 
 def _p13_2_flight(payload_mass):
     p = PROBLEM_13_2
     return fly_to_orbit(_p13_2_vehicle(), payload_mass=payload_mass,
-                        orbit_altitude=p.orbit_altitude, diameter=P13_2_DIAMETER,
+                        orbit_altitude=p.orbit_altitude, diameter=PROBLEM_13_2_ENGINES.diameter,
                         launch_latitude_deg=p.latitude_deg)
 
 
@@ -874,7 +873,7 @@ def _eo_1():
     ),
 )
 def _eo_2():
-    final = _capstone_sizing(thrust_to_weight=(2.0, *CAPSTONE_THRUST_TO_WEIGHT[1:]))
+    final = _capstone_sizing(thrust_to_weight=(2.0, *TO_ORBIT_VEHICLE.thrust_to_weight[1:]))
     return {"liftoff_mass": final.design.total_mass, "drag_loss": final.ascent.drag_loss}
 
 
@@ -894,7 +893,7 @@ def _eo_2():
     ),
 )
 def _eo_3():
-    final = _capstone_sizing(launch_latitude_deg=KOUROU_LATITUDE_DEG)
+    final = _capstone_sizing(launch_latitude_deg=KOUROU.latitude_deg)
     return {"liftoff_mass": final.design.total_mass,
             "rotation_gain": final.ascent.rotation_gain}
 
