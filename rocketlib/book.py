@@ -273,7 +273,7 @@ def glue_exercises(section):
 
     for exercise_id in ids:
         ex = EXERCISES[exercise_id]
-        for kind, text in (("title", ex.title), ("question", ex.question),
+        for kind, text in (("title", ex.heading), ("question", ex.question),
                            ("parts", ex.self_check_markdown())):
             glue(f"{exercise_id}-{kind}", Markdown(text), display=False)
     return ids

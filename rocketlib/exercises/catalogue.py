@@ -85,6 +85,8 @@ def _around(name, default, *, spread, unit, decimals):
 @exercise(
     "E13.2.1",
     section="13.2",
+    difficulty="warm-up",
+    kind="calculation",
     title="How fast the flight path turns over at a given state",
     question=(
         "A vehicle climbs at {speed} m/s with a flight-path angle of {gamma_deg} deg at "
@@ -107,6 +109,8 @@ def _e13_2_1(*, speed, gamma_deg, altitude_km):
 @exercise(
     "E13.2.2",
     section="13.2",
+    difficulty="warm-up",
+    kind="calculation",
     title="The speed at which gravity stops turning the path at 250 km",
     question=(
         "At 250 km altitude, at what speed does the flight-path angle stay constant, "
@@ -122,6 +126,8 @@ def _e13_2_2():
 @exercise(
     "E13.2.3",
     section="13.2",
+    difficulty="standard",
+    kind="calculation",
     title="The speed that gives a prescribed turning rate",
     question=(
         "At {altitude_km} km altitude and a flight-path angle of {gamma_deg} deg, at what "
@@ -152,6 +158,8 @@ def _e13_2_3(*, altitude_km, gamma_deg, rate):
 @exercise(
     "E13.3.1",
     section="13.3",
+    difficulty="warm-up",
+    kind="calculation",
     title="Effective exhaust velocity at sea level and in vacuum",
     question=(
         "An engine ejects {mdot} kg/s at {c_a} m/s relative to the nozzle, whose exit (area "
@@ -184,6 +192,8 @@ def _e13_3_1(*, mdot, c_a, exit_area, p_e_kpa):
 @exercise(
     "E13.3.2",
     section="13.3",
+    difficulty="warm-up",
+    kind="calculation",
     title="Specific impulse from thrust and flow, and the burn time",
     question=(
         "An engine gives {thrust_mn} MN of thrust while consuming {mdot} kg/s of propellant. "
@@ -210,6 +220,8 @@ def _e13_3_2(*, thrust_mn, mdot, propellant_t):
 @exercise(
     "E13.3.3",
     section="13.3",
+    difficulty="standard",
+    kind="calculation",
     title="How much thrust the engine of E13.3.1 gains from sea level to vacuum",
     question=(
         "For the engine of E13.3.1, by how much is the thrust in vacuum larger than the "
@@ -229,6 +241,8 @@ def _e13_3_3():
 @exercise(
     "P13.1",
     section="13.4",
+    difficulty="standard",
+    kind="calculation",
     title="Two-stage sounding rocket with a coast between the stages (our data)",
     question=(
         "A two-stage solid sounding rocket flies straight up. Stage 1: {propellant_1} kg of "
@@ -268,6 +282,8 @@ def _p13_1(*, payload, coast, **stage_data):
 @exercise(
     "P13.2",
     section="13.4",
+    difficulty="challenge",
+    kind="calculation",
     title="Payload of a two-stage launcher to a 300 km orbit from Kennedy Space Center",
     question=(
         "Stage 1 is a pair of solid boosters, each of {booster_mass:,} kg of which "
@@ -311,6 +327,8 @@ def _p13_2(*, booster_mass, booster_propellant, isp_1, isp_2, propellant_2, dry_
 @exercise(
     "E13.4.1",
     section="13.4",
+    difficulty="standard",
+    kind="calculation",
     title="Propellant fraction and burn time of an upper stage",
     question=(
         "An upper stage with Isp = {isp} s must add {delta_v_kms} km/s in field-free space. "
@@ -338,6 +356,8 @@ def _e13_4_1(*, isp, delta_v_kms, thrust_to_weight):
 @exercise(
     "E13.4.2",
     section="13.4",
+    difficulty="challenge",
+    kind="calculation",
     title="Pitchover angle for a horizontal burnout",
     question=(
         "The vehicle of Example 13.3 now starts its pitchover higher, at 300 m instead of "
@@ -354,6 +374,8 @@ def _e13_4_2():
 @exercise(
     "E13.4.3",
     section="13.4",
+    difficulty="standard",
+    kind="calculation",
     title="Burnout altitude change for a 0.01 deg change of pitchover angle",
     question=(
         "For the vehicle of Example 13.3, by how much does the burnout altitude change when "
@@ -383,6 +405,8 @@ def _e13_4_3(*, gamma_from_deg, gamma_to_deg):
 @exercise(
     "E13.4.4",
     section="13.4",
+    difficulty="standard",
+    kind="figure reading",
     title="Read the gravity-turn explorer: a steeper and a shallower pitchover",
     question=(
         "In the gravity-turn explorer (Fig. 13.3), keep the chapter's vehicle. (a) Set the "
@@ -405,6 +429,8 @@ def _e13_4_4():
 @exercise(
     "E13.4.5",
     section="13.4",
+    difficulty="standard",
+    kind="calculation",
     title="What a launch site near the equator is worth",
     question=(
         "Launch the vehicle of Problem 13.2 due east from Kourou (latitude 5.2 deg) instead "
@@ -428,6 +454,8 @@ def _e13_4_5():
 @exercise(
     "P13.3",
     section="13.5",
+    difficulty="standard",
+    kind="calculation",
     title="Empty mass of a reusable LEO-to-GEO tug",
     question=(
         "A tug based in low earth orbit is refuelled before each trip, takes a {payload} kg "
@@ -456,6 +484,8 @@ def _p13_3(*, payload, delta_v_kms, isp):
 @exercise(
     "P13.4",
     section="13.5",
+    difficulty="standard",
+    kind="calculation",
     title="Three similar stages: mass ratio, delta-v and every stage mass",
     question=(
         "Three similar stages (same Isp = {isp} s, structural ratio and payload ratio) make up "
@@ -500,6 +530,8 @@ def _p13_4(*, isp, total_mass, empty_mass, payload_mass):
 @exercise(
     "E13.5.1",
     section="13.5",
+    difficulty="standard",
+    kind="calculation",
     title="When another similar stage stops paying",
     question=(
         "Similar stages have Isp = {isp} s and structural ratio {structural_ratio}; the payload "
@@ -530,6 +562,8 @@ def _e13_5_1(*, isp, structural_ratio, payload_fraction):
 @exercise(
     "E13.5.2",
     section="13.5",
+    difficulty="warm-up",
+    kind="calculation",
     title="The specific impulse that makes single-stage-to-orbit possible",
     question=(
         "A single stage with structural ratio {structural_ratio} and payload fraction "
@@ -558,6 +592,8 @@ def _e13_5_2(*, structural_ratio, payload_fraction, delta_v_kms):
 @exercise(
     "E13.5.3",
     section="13.5",
+    difficulty="warm-up",
+    kind="figure reading",
     title="Read the payload-ratio chart backwards",
     question=(
         "In the payload-ratio explorer (Fig. 13.4), on the curve for structural ratio 0.10, "
@@ -586,6 +622,8 @@ def _stage_speeds(values, n_stages):
 @exercise(
     "E13.5.4",
     section="13.5",
+    difficulty="standard",
+    kind="figure reading",
     title="Read the stage-count chart: stages for 12 km/s and the limit",
     question=(
         "In the stage-count explorer (Fig. 13.8), set Isp = {isp} s, payload fraction "
@@ -624,6 +662,8 @@ def _e13_5_4(**values):
 @exercise(
     "E13.5.5",
     section="13.5",
+    difficulty="challenge",
+    kind="calculation",
     title="The payload fraction that caps any number of stages at 9 km/s",
     question=(
         "Similar stages have Isp = {isp} s and structural ratio {structural_ratio}. At what "
@@ -648,6 +688,8 @@ def _e13_5_5(*, isp, structural_ratio):
 @exercise(
     "P13.5",
     section="13.6",
+    difficulty="standard",
+    kind="calculation",
     title="Extrema of (x + y)^2 on a circle by Lagrange multipliers",
     question=(
         "Find the stationary values of z = (x + y)^2 for points on the circle "
@@ -674,6 +716,8 @@ def _p13_5():
 @exercise(
     "P13.6",
     section="13.6",
+    difficulty="standard",
+    kind="design",
     title="Lightest two-stage vehicle for a 10 kg payload at 6.2 km/s",
     question=(
         "Stage 1 has Isp = {isp_1} s and structural ratio {structural_ratio_1}, stage 2 Isp = "
@@ -704,6 +748,8 @@ def _p13_6(**stages):
 @exercise(
     "E13.6.1",
     section="13.6",
+    difficulty="standard",
+    kind="design",
     title="Optimal split of a kerosene first stage and a hydrogen second stage",
     question=(
         "Stage 1: Isp = {isp_1} s, structural ratio {structural_ratio_1}; stage 2: Isp = "
@@ -738,6 +784,8 @@ def _e13_6_1(*, isp_1, structural_ratio_1, isp_2, structural_ratio_2, payload_ma
 @exercise(
     "E13.6.2",
     section="13.6",
+    difficulty="standard",
+    kind="design",
     title="Does the firing order of the stages matter?",
     question=(
         "Repeat E13.6.1 with the stages swapped: the 450 s stage (structural ratio 0.15) "
@@ -757,6 +805,8 @@ def _e13_6_2():
 @exercise(
     "E13.6.3",
     section="13.6",
+    difficulty="warm-up",
+    kind="calculation",
     title="Extrema of x y^2 on the unit circle, and the multiplier",
     question=(
         "Find the largest and smallest values of f = x y^2 on the circle x^2 + y^2 = 1 and "
@@ -830,6 +880,8 @@ def _p13_2_flight(payload_mass):
 @exercise(
     "EO.1",
     section="orbit",
+    difficulty="challenge",
+    kind="calculation",
     title="Problem 13.2's own vehicle, flown to its 300 km orbit",
     question=(
         "Take Problem 13.2's two stages (two 525,000 kg boosters holding 450,000 kg of "
@@ -860,6 +912,8 @@ def _eo_1():
 @exercise(
     "EO.2",
     section="orbit",
+    difficulty="challenge",
+    kind="design",
     title="Thrust against losses: a harder push off the pad",
     question=(
         "Size the vehicle of this page again for a circular 300 km orbit, launched due east "
@@ -880,6 +934,8 @@ def _eo_2():
 @exercise(
     "EO.3",
     section="orbit",
+    difficulty="standard",
+    kind="design",
     title="Move the launch site to Kourou",
     question=(
         "Size the vehicle of this page again for a circular 300 km orbit, but launched due "
@@ -901,6 +957,8 @@ def _eo_3():
 @exercise(
     "EO.4",
     section="orbit",
+    difficulty="challenge",
+    kind="design",
     title="The lightest vehicle for a 500 km orbit",
     question=(
         "Size the vehicle of this page again, launched due east from 28.5 deg, but for a "

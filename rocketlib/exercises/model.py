@@ -14,7 +14,8 @@ from types import MappingProxyType
 from rocketlib.constants import ATM
 from rocketlib.exercises.variants import Parameter, Variant, draw_variant, render
 
-__all__ = ["UNITS", "CheckResult", "Exercise", "ExerciseList", "Part", "PartCheck"]
+__all__ = ["DIFFICULTIES", "KINDS", "UNITS", "CheckResult", "Exercise", "ExerciseList", "Part",
+           "PartCheck"]
 
 # unit -> (dimension, value of one unit in the SI unit of its dimension)
 UNITS = MappingProxyType(
@@ -45,6 +46,17 @@ project's convention). A part's own unit is always one of these SI units.
 """
 
 DIMENSIONLESS = ""
+
+DIFFICULTIES = ("warm-up", "standard", "challenge")
+"""How hard an exercise is, for an instructor choosing what to set.
+
+A warm-up applies one equation once; a standard exercise chains a few steps or reads one
+back; a challenge needs a simulation aimed at a target, a search, or a design choice.
+"""
+
+KINDS = ("calculation", "figure reading", "design")
+"""What an exercise asks a student to do: compute a number, read one off a live figure, or
+choose a design (the lightest vehicle, the best split) that meets a requirement."""
 
 PART_KINDS = ("", "specific impulse", "exhaust velocity")
 """What :attr:`Part.kind` may say; the two named kinds get the Isp <-> c = Isp g0 hint."""
@@ -153,6 +165,10 @@ class Exercise:
         The chapter's printed answer (chapter problems only).
     figure : str or None
         The interactive figure it is worked with, e.g. ``"Fig. 13.3"``.
+    difficulty : str
+        One of :data:`DIFFICULTIES`.
+    kind : str
+        One of :data:`KINDS`.
     parameters : tuple of Parameter
         The inputs that vary from student to student (empty: one fixed statement).
     template : str or None
@@ -171,10 +187,12 @@ class Exercise:
     title: str
     question: str
     parts: tuple[Part, ...]
+    # Not in the repr (nor the two below): the book's pages show an exercise, and their
+    # stored outputs keep the repr of the other fields.
+    difficulty: str = field(repr=False)
+    kind: str = field(repr=False)
     printed: str | None = None
     figure: str | None = None
-    # Not in the repr: the book's pages show an exercise, and their stored outputs keep
-    # the repr of the fields above.
     parameters: tuple[Parameter, ...] = field(default=(), repr=False)
     template: str | None = field(default=None, repr=False)
     answer_range: Mapping[str, tuple[float, float]] = field(
@@ -222,6 +240,16 @@ class Exercise:
             return self.question
         return render(self.template, self.parameters, self.variant(seed).values)
 
+    @property
+    def label(self) -> str:
+        """Its difficulty and kind in a few words, e.g. ``"Warm-up · calculation"``."""
+        return f"{self.difficulty.capitalize()} · {self.kind}"
+
+    @property
+    def heading(self) -> str:
+        """Its title and label, as its box on the page and ``print(exercise)`` head it."""
+        return f"{self.title} ({self.label})"
+
     def self_check_markdown(self) -> str:
         """How to check an answer to this exercise, as Markdown (no answer in it)."""
         if len(self.parts) == 1:
@@ -237,10 +265,10 @@ class Exercise:
     def __str__(self) -> str:
         """The exercise as plain text: id, title, question and how to check an answer."""
         how = self.self_check_markdown().replace("*Self-check:* ", "Self-check: ")
-        return f"{self.id}: {self.title}\n\n{self.question}\n\n{how.replace('`', '')}"
+        return f"{self.id}: {self.heading}\n\n{self.question}\n\n{how.replace('`', '')}"
 
     def _repr_markdown_(self) -> str:
-        return f"**{self.id}: {self.title}**\n\n{self.question}\n\n{self.self_check_markdown()}"
+        return f"**{self.id}: {self.heading}**\n\n{self.question}\n\n{self.self_check_markdown()}"
 
 
 class ExerciseList(tuple):

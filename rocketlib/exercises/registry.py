@@ -46,7 +46,7 @@ import math
 from collections.abc import Callable
 from types import MappingProxyType
 
-from rocketlib.exercises.model import Exercise, ExerciseList, Part
+from rocketlib.exercises.model import DIFFICULTIES, KINDS, Exercise, ExerciseList, Part
 from rocketlib.exercises.variants import Parameter, Variant, check_template, render
 
 __all__ = ["EXERCISES", "exercise", "list_exercises", "solution", "variant"]
@@ -87,8 +87,8 @@ def _answer_range(id, answer_range, parts, parameters):
     return MappingProxyType(checked)
 
 
-def exercise(id, *, section, title, question, parts, printed=None, figure=None,
-             parameters=(), answer_range=None, valid=None):
+def exercise(id, *, section, title, question, parts, difficulty, kind, printed=None,
+             figure=None, parameters=(), answer_range=None, valid=None):
     """Register the decorated function as the solver of a new exercise.
 
     Parameters
@@ -106,6 +106,11 @@ def exercise(id, *, section, title, question, parts, printed=None, figure=None,
         literal brace doubled.
     parts : sequence of Part
         The numbers it asks for, each with its SI unit and tolerance.
+    difficulty : str
+        One of :data:`~rocketlib.exercises.model.DIFFICULTIES`: ``"warm-up"``,
+        ``"standard"`` or ``"challenge"``.
+    kind : str
+        One of :data:`~rocketlib.exercises.model.KINDS`, e.g. ``"figure reading"``.
     printed : str, optional
         The chapter's printed answer (for the chapter's problems).
     figure : str, optional
@@ -149,6 +154,9 @@ def exercise(id, *, section, title, question, parts, printed=None, figure=None,
     names = [p.name for p in parts]
     if len(set(names)) != len(names):
         raise ValueError(f"parts of {id} must have distinct names, got {names}")
+    for name, value, allowed in (("difficulty", difficulty, DIFFICULTIES), ("kind", kind, KINDS)):
+        if value not in allowed:
+            raise ValueError(f"{name} of {id} must be one of {allowed}, got {value!r}")
     for name, value in (("printed", printed), ("figure", figure)):
         if value is not None:
             _require_text(name, value)
@@ -165,7 +173,8 @@ def exercise(id, *, section, title, question, parts, printed=None, figure=None,
     elif valid is not None:
         raise ValueError(f"valid of {id} is for an exercise with parameters")
     new = Exercise(id=id, section=section, title=title, question=question, parts=parts,
-                   printed=printed, figure=figure, parameters=parameters, template=template,
+                   printed=printed, figure=figure, difficulty=difficulty, kind=kind,
+                   parameters=parameters, template=template,
                    answer_range=ranges, valid=valid)
 
     def register(solver):

@@ -244,7 +244,7 @@ def test_page_glues_its_texts_with_the_library(section):
             f"{p.path.name}: the exercise texts come from glue_exercises, not a page helper")
     for exercise in EXERCISES.values():
         if exercise.section == section:
-            assert p.glued.get(f"{exercise.id}-title", "").strip() == exercise.title
+            assert p.glued.get(f"{exercise.id}-title", "").strip() == exercise.heading
             assert (p.glued.get(f"{exercise.id}-parts", "").strip()
                     == exercise.self_check_markdown().strip())
 

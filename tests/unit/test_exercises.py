@@ -566,15 +566,38 @@ def test_registering_a_bad_or_duplicate_exercise_fails():
     from rocketlib.exercises import exercise
 
     with pytest.raises(ValueError, match="already registered"):
-        exercise("P13.2", section="13.4", title="t", question="q?",
-                 parts=(Part("x", "x", "m"),))
+        exercise("P13.2", section="13.4", title="t", question="q?", difficulty="standard",
+                 kind="calculation", parts=(Part("x", "x", "m"),))
     with pytest.raises(ValueError, match="distinct names"):
-        exercise("X.1", section="13.4", title="t", question="q?",
-                 parts=(Part("x", "x", "m"), Part("x", "y", "m")))
+        exercise("X.1", section="13.4", title="t", question="q?", difficulty="standard",
+                 kind="calculation", parts=(Part("x", "x", "m"), Part("x", "y", "m")))
     with pytest.raises(ValueError, match="title must be one line"):
         exercise("X.2", section="13.4", title="two\nlines", question="q?",
-                 parts=(Part("x", "x", "m"),))
-    assert "X.1" not in EXERCISES and "X.2" not in EXERCISES
+                 difficulty="standard", kind="calculation", parts=(Part("x", "x", "m"),))
+    with pytest.raises(ValueError, match=r"difficulty of X.3 must be one of \('warm-up', "
+                                         r"'standard', 'challenge'\), got 'easy'"):
+        exercise("X.3", section="13.4", title="t", question="q?", difficulty="easy",
+                 kind="calculation", parts=(Part("x", "x", "m"),))
+    with pytest.raises(ValueError, match=r"kind of X.4 must be one of \('calculation', "):
+        exercise("X.4", section="13.4", title="t", question="q?", difficulty="standard",
+                 kind="essay", parts=(Part("x", "x", "m"),))
+    assert not {"X.1", "X.2", "X.3", "X.4"} & set(EXERCISES)
+
+
+def test_every_exercise_is_tagged_and_the_tags_follow_from_what_it_asks():
+    from rocketlib.exercises.model import DIFFICULTIES, KINDS
+
+    for ex in EXERCISES.values():
+        assert ex.difficulty in DIFFICULTIES and ex.kind in KINDS, ex.id
+        # an exercise worked with a live figure is a figure reading, and only those are
+        assert (ex.kind == "figure reading") == (ex.figure is not None), ex.id
+        assert ex.label in str(ex) and ex.label in ex._repr_markdown_()
+    # each section offers a way in and the course something to stretch on
+    for section in {ex.section for ex in EXERCISES.values()} - {"orbit"}:
+        levels = {ex.difficulty for ex in EXERCISES.values() if ex.section == section}
+        assert levels & {"warm-up", "standard"}, section
+    assert {ex.difficulty for ex in EXERCISES.values()} == set(DIFFICULTIES)
+    assert EXERCISES["E13.2.1"].label == "Warm-up · calculation"
 
 
 def test_every_solver_returns_its_parts():

@@ -221,7 +221,7 @@ def test_default_variant_is_the_printed_statement(exercise_id):
     assert e.statement() == e.statement(None) == e.question
     assert e.question == render(e.template, e.parameters, defaults)
     assert solution(exercise_id) is solution(exercise_id, None)
-    assert str(e).startswith(f"{e.id}: {e.title}\n\n{e.question}\n\n")
+    assert str(e).startswith(f"{e.id}: {e.heading}\n\n{e.question}\n\n")
     for name, value in solution(exercise_id).items():
         low, high = e.answer_range[name]
         assert low <= value <= high
@@ -306,7 +306,7 @@ def test_unknown_exercise_id():
 
 def _register(**changes):
     fields = dict(section="13.4", title="t", question="A {x} m rod?",
-                  parts=(Part("y", "y", "m"),),
+                  difficulty="standard", kind="calculation", parts=(Part("y", "y", "m"),),
                   parameters=(Parameter("x", default=5, low=1, high=9, unit="m", decimals=0),),
                   answer_range={"y": (0.0, 10.0)})
     fields.update(changes)
