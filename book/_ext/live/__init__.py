@@ -59,11 +59,26 @@ def _init(app):
                     "the static book is built without live figures", color="red")
         return
     app.live_ok = True
+    app.tags.add("live_book")  # for ```{only} live_book``` (the intro's link to the wheel)
     app.lite_ok = all(importlib.util.find_spec(m) for m in
                       ("jupyterlite_core", "jupyterlite_pyodide_kernel"))
     if not app.lite_ok:
         logger.info("live book: LEFT OUT: JupyterLite (jupyterlite-core and "
                     "jupyterlite-pyodide-kernel are not installed)", color="red")
+
+
+def _wheel_link(app, config):
+    """``{{ rocketlib_wheel }}``: a link to the rocketlib wheel the build ships, for the intro.
+
+    The pages under book/ reach ``_static`` one folder up. The intro shows it only in a
+    ``live_book`` build, which has the wheel (a LIVE=0 build does not).
+    """
+    name = runtime.rocketlib_wheel_name()
+    config.myst_substitutions = {
+        **config.myst_substitutions,
+        "rocketlib_wheel": f'<a href="../_static/live/wheels/{name}" download>{name}</a>',
+        "rocketlib_pip": f"<code>pip install {name}</code>",
+    }
 
 
 def _outdated(app, env, added, changed, removed):
@@ -151,6 +166,7 @@ def setup(app):
     # False: the book without its live parts (no button, no runtime, no JupyterLite)
     app.add_config_value("live_book", True, "env", [bool])
     app.setup_extension("reader_notebooks")  # what JupyterLite serves
+    app.connect("config-inited", _wheel_link)
     app.connect("builder-inited", _init)
     app.connect("env-get-outdated", _outdated)
     app.connect("doctree-resolved", _insert)

@@ -13,7 +13,8 @@
   const base = new URL("./", script.src); // .../_static/live/
   const servedAsFile = location.protocol === "file:";
   const NEEDS_SERVER = "Live figures and notebooks run Python in your browser, which needs a web " +
-    "server (HTTP): this page was opened as a file. Serve the book, for example with `make serve`.";
+    "server (HTTP): this page was opened as a file. Serve its folder, for example with " +
+    "`python -m http.server` run in it (or `make serve` in the course's repository).";
   const NARROW_PX = 600; // below this column width the figure is drawn in one column
   const LEGIBLE = 9 / 12.5; // book.js: a figure is never shown below 72 % of its size
 

@@ -274,6 +274,12 @@ def fetch(tests: bool = False) -> None:
         _fetch_wheels("tests")
 
 
+def rocketlib_wheel_name() -> str:
+    """The file name of rocketlib's wheel as the build makes it (from pyproject.toml)."""
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    return f"{project['name']}-{project['version']}-py3-none-any.whl"
+
+
 def _rocketlib_wheel(dest: Path) -> Path:
     """rocketlib's wheel, built from a copy of the working tree (which it leaves untouched)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -290,6 +296,8 @@ def _rocketlib_wheel(dest: Path) -> Path:
         if done.returncode:
             raise RuntimeError(f"building rocketlib's wheel failed:\n{done.stderr[-2000:]}")
         (wheel,) = Path(tmp).glob("rocketlib-*.whl")
+        if wheel.name != rocketlib_wheel_name():  # the name the pages link to
+            raise RuntimeError(f"rocketlib's wheel is {wheel.name}, not {rocketlib_wheel_name()}")
         target = dest / wheel.name
         shutil.copy2(wheel, target)
     return target
