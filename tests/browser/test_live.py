@@ -35,6 +35,7 @@ from pathlib import Path
 
 import chromium  # tools/chromium.py
 import pytest
+from live import lite  # book/_ext/live/lite.py: the autosave interval
 from selenium.common.exceptions import TimeoutException, WebDriverException
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
@@ -111,8 +112,10 @@ def _requested_urls(driver):
 
 
 def _outside(urls, server):
+    # chrome://: the browser's own pages (a fresh profile's new tab, loaded as it starts),
+    # served from inside Chromium, never from the network
     return [u for u in urls if not u.startswith(server.split(PREFIX)[0])
-            and not u.startswith(("data:", "blob:", "about:"))]
+            and not u.startswith(("data:", "blob:", "about:", "chrome://"))]
 
 
 class Live:
@@ -607,3 +610,41 @@ def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):
     WebDriverWait(browser, 10).until(lambda d: "web server" in box.text or "HTTP" in box.text)
     assert "make serve" in box.text
     assert not box.find_elements(By.CSS_SELECTOR, ".live-controls")
+
+
+@needs_lite
+def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, server, tmp_path):
+    """Type into a cell, reload without saving: the edit is there. Then download the file."""
+    name = "exercises_13_2.ipynb"
+    mark = "# my own note, typed in JupyterLite"
+    _open_from_its_page(browser, server, name)
+    _files(browser, "clear")
+    browser.refresh()
+    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-CodeCell"))
+    editor = WebDriverWait(browser, 30).until(lambda d: d.find_elements(
+        By.CSS_SELECTOR, ".jp-CodeCell .cm-content"))[0]
+    editor.click()
+    editor.send_keys(Keys.END, Keys.ENTER, mark)
+    # no save asked for: the autosave (book/_ext/live/lite.py, AUTOSAVE_S) keeps it
+    saved = WebDriverWait(browser, 3 * lite.AUTOSAVE_S, poll_frequency=0.5).until(
+        lambda d: (_files(d, "get", name) or {}).get("content"))
+    assert mark in json.dumps(saved), "the autosave did not keep the edit"
+    browser.refresh()
+    WebDriverWait(browser, 90, poll_frequency=0.5).until(lambda d: mark in d.execute_script(
+        "return [...document.querySelectorAll('.jp-CodeCell .cm-content')]"
+        ".map(e => e.textContent).join(' ')"))
+    # the route the page's strip and the intro describe: File > Open..., right-click, Download
+    browser.execute_cdp_cmd("Page.setDownloadBehavior",
+                            {"behavior": "allow", "downloadPath": str(tmp_path)})
+    browser.get(server + "_lite/tree/index.html")
+    item = WebDriverWait(browser, 60).until(lambda d: [
+        e for e in d.find_elements(By.CSS_SELECTOR, ".jp-DirListing-item") if name in e.text])[0]
+    ActionChains(browser).context_click(item).perform()
+    WebDriverWait(browser, 10).until(lambda d: [
+        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-Menu-item")
+        if e.text.strip().startswith("Download")])[0].click()
+    downloaded = tmp_path / name
+    WebDriverWait(browser, 30, poll_frequency=0.5).until(lambda d: downloaded.exists())
+    assert mark in downloaded.read_text(encoding="utf-8")
+    _check_only_the_books_origin(browser, server)
+    _files(browser, "clear")

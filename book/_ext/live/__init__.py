@@ -108,8 +108,9 @@ def _launcher(docname):
         f'<div class="live-notebook" hidden><a data-live-notebook="{name}" '
         f'href="{root}_lite/notebooks/index.html?path={name}">'
         "Run this page as a notebook in your browser</a> "
-        '<span class="live-notebook-note">(JupyterLite, nothing to install). Your edits stay '
-        "in this browser's storage for this site; <em>File ▸ Download</em> saves a copy.</span>"
+        '<span class="live-notebook-note">(JupyterLite, nothing to install). Your edits are '
+        "saved within seconds in this browser's storage for this site; to keep a file, choose "
+        "<em>File ▸ Open…</em>, right-click the notebook and choose <em>Download</em>.</span>"
         '<p class="live-status" role="status" aria-live="polite"></p></div>'
     )
 

@@ -71,6 +71,9 @@ def version(nb: dict) -> str:
     return hashlib.sha256(json.dumps(cells, ensure_ascii=False).encode()).hexdigest()[:16]
 
 
+AUTOSAVE_S = 5  # JupyterLite saves a notebook's edits this many seconds after they are made
+
+
 def _config(runtime: str) -> dict:
     return {
         "jupyter-lite-schema-version": 0,
@@ -86,8 +89,13 @@ def _config(runtime: str) -> dict:
             # Every cell on the page (those below the first screen attached in idle time),
             # not only those in view (JupyterLab's "full"): the browser's find searches the
             # whole notebook, and an explorer's controls stay on the page when scrolled past.
+            #
+            # Edits saved to the browser's storage 5 s after they are made (JupyterLab saves
+            # every 120 s), so a reload or a closed tab loses at most those seconds.
             "settingsOverrides": {
                 "@jupyterlab/notebook-extension:tracker": {"windowingMode": "defer"},
+                "@jupyterlab/docmanager-extension:plugin": {"autosave": True,
+                                                            "autosaveInterval": AUTOSAVE_S},
             },
         },
     }
