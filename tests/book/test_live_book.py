@@ -136,13 +136,15 @@ def test_jupyterlite_setup_cell_installs_only_the_books_wheel_and_only_in_pyodid
     assert f'piplite.install(f"{{book}}/_static/live/wheels/{WHEEL}")' in source
     assert not re.search(r"pip install\s+-?\S*\s*rocketlib\b", source)
     assert 'if sys.platform == "emscripten":' in source
+    # matplotlib's font cache from the same site, where the build put it
+    assert 'pyfetch(f"{book}/_static/live/fontlist.json")' in source
     # in CPython (plain Jupyter, Colab) the cell runs, and does nothing
     namespace = {}
     code = compile(source, "<setup>", "exec", flags=ast.PyCF_ALLOW_TOP_LEVEL_AWAIT)
     result = eval(code, namespace)
     if inspect.iscoroutine(result):
         asyncio.run(result)
-    assert "piplite" not in namespace and "book" not in namespace
+    assert not {"piplite", "book", "pyfetch", "fonts"} & set(namespace)
 
 
 def test_the_version_of_a_notebook_follows_its_cells_only():
@@ -162,7 +164,7 @@ def _app(live_ok_fetch, live_book=True):
             raise ConnectionError("registry unreachable")
 
     return SimpleNamespace(builder=SimpleNamespace(name="html", format="html"), fetch=fetch,
-                           config=SimpleNamespace(live_book=live_book))
+                           config=SimpleNamespace(live_book=live_book), tags=set())
 
 
 def _figure_doctree(figure_id):
@@ -182,7 +184,7 @@ def test_without_the_runtime_the_book_builds_without_live_buttons(monkeypatch):
     app = _app(live_ok_fetch=False)
     monkeypatch.setattr(runtime, "fetch", app.fetch)
     live._init(app)
-    assert app.live_ok is False
+    assert app.live_ok is False and "live_book" not in app.tags  # the intro's wheel link goes
     doc = _figure_doctree("fig-13-3")
     live._insert(app, doc, "book/x")
     assert not list(doc.findall(nodes.raw)) and not app.live_pages
@@ -199,7 +201,7 @@ def test_live_book_false_leaves_the_live_parts_out_without_fetching(monkeypatch)
     live._init(app)
     doc = _figure_doctree("fig-13-4")
     live._insert(app, doc, "book/x")
-    assert app.live_ok is False and not list(doc.findall(nodes.raw))
+    assert app.live_ok is False and not list(doc.findall(nodes.raw)) and not app.tags
 
 
 def test_a_button_goes_beside_each_figure_of_the_registry(monkeypatch):
@@ -210,6 +212,7 @@ def test_a_button_goes_beside_each_figure_of_the_registry(monkeypatch):
     monkeypatch.setattr(runtime, "fetch", lambda: None)
     app = _app(live_ok_fetch=True)
     live._init(app)
+    assert "live_book" in app.tags  # the intro links the wheel the build ships
     app.lite_ok = False  # figures only: no notebook launcher (it needs the build's env)
     for figure_id, entry in EXPLORERS.items():
         doc = _figure_doctree(figure_id)

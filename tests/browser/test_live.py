@@ -494,6 +494,7 @@ def test_run_all_in_jupyterlite(browser, server, name):
     streams = "\n".join(_text(o.get("text", "")) for c in saved["cells"]
                         if c["cell_type"] == "code" for o in c["outputs"])
     assert "Traceback" not in streams, streams[-2000:]
+    assert "font cache" not in streams, "matplotlib built its font cache: the book's was not used"
     if name.startswith("exercises_"):  # the worked solutions' answers pass check()
         verdicts = "\n".join(_text(o.get("data", {}).get("text/markdown", ""))
                              for c in saved["cells"] if c["cell_type"] == "code"

@@ -106,8 +106,8 @@ def _launcher(docname):
     root = "../" * docname.count("/")
     return (
         f'<div class="live-notebook" hidden><a data-live-notebook="{name}" '
-        f'href="{root}_lite/notebooks/index.html?path={name}">'
-        "Run this page as a notebook in your browser</a> "
+        f'href="{root}_lite/notebooks/index.html?path={name}" target="_blank" rel="noopener">'
+        "Run this page as a notebook in your browser (opens a new tab)</a> "
         '<span class="live-notebook-note">(JupyterLite, nothing to install). Your edits are '
         "saved within seconds in this browser's storage for this site; to keep a file, choose "
         "<em>File ▸ Open…</em>, right-click the notebook and choose <em>Download</em>.</span>"

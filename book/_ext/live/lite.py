@@ -60,6 +60,17 @@ def setup_cell(wheel: str) -> dict:
         "\n"
         '    book = location.href.split("/_lite/")[0]\n'
         f'    await piplite.install(f"{{book}}/_static/live/wheels/{wheel}")\n'
+        "    # matplotlib's font cache, made with the book: without it the first figure\n"
+        "    # spends seconds building one, and says so in red\n"
+        "    import importlib.util\n"
+        "\n"
+        "    from pyodide.http import pyfetch\n"
+        "\n"
+        '    fonts = await pyfetch(f"{book}/_static/live/fontlist.json")\n'
+        '    mpl = importlib.util.find_spec("matplotlib").submodule_search_locations[0]\n'
+        "    if fonts.ok:\n"
+        '        with open(f"{mpl}/fontlist.json", "wb") as f:\n'
+        "            f.write(await fonts.bytes())\n"
     )
     return {"cell_type": "code", "execution_count": None, "id": "live-setup", "metadata": {},
             "outputs": [], "source": source}
