@@ -17,7 +17,8 @@ module turns an executed notebook into one that a reader can open anywhere:
 * ``{numref}``, ``{ref}`` and ``{doc}`` become plain text or links;
 * exercise, solution and admonition fences become quoted boxes with a bold title;
 * in the student edition every solution is removed, gated ones (``{solution-start}``
-  to ``{solution-end}``, code cells included) with everything between them.
+  to ``{solution-end}``, code cells included) with everything between them; in the
+  instructor's the cells of a gated solution come collapsed, code cells without outputs.
 
 Code cells keep their outputs from the book's own execution; cells tagged
 ``remove-cell`` are dropped. Those hold only the glue calls that feed the book's
@@ -205,6 +206,30 @@ def _drop_solutions(cells):
     return kept
 
 
+def _collapse_solutions(cells):
+    """Collapse the cells of each gated solution, code cells without their stored outputs.
+
+    The instructor's notebooks keep their solutions, but a reader opening one should meet
+    the exercise first, not its answer and a stored "Correct": JupyterLab and JupyterLite
+    show a collapsed cell as a bar to click open (``metadata.jupyter``, nbformat 4.4).
+    """
+    inside = False
+    for cell in cells:
+        if _is_solution_start(cell):
+            inside = True
+            continue
+        if inside and _is_solution_end(cell):
+            inside = False
+            continue
+        if inside:
+            hidden = {"source_hidden": True}
+            if cell["cell_type"] == "code":
+                hidden["outputs_hidden"] = True
+                cell["outputs"] = []
+                cell["execution_count"] = None
+            cell.setdefault("metadata", {})["jupyter"] = hidden
+
+
 def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
                     titles: dict | None = None) -> dict:
     """The reader's version of one executed book notebook (a new dict).
@@ -217,6 +242,8 @@ def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
     cells = [c for c in nb["cells"] if "remove-cell" not in c.get("metadata", {}).get("tags", [])]
     if student:
         cells = _drop_solutions(cells)
+    else:
+        _collapse_solutions(cells)
     for cell in cells:
         if cell["cell_type"] == "markdown":
             cell["source"] = _markdown("".join(cell["source"]), glue, figures, titles)

@@ -232,3 +232,28 @@ def test_a_hash_mismatch_stops_the_build(monkeypatch):
     monkeypatch.setattr(runtime, "fetch", fetch)
     with pytest.raises(RuntimeError, match="VERIFICATION FAILED"):
         live._init(_app(live_ok_fetch=True))
+
+
+def test_instructor_notebook_collapses_gated_solutions_without_their_outputs():
+    answer = _code("check('E1', 42)", 3)
+    answer["outputs"] = [{"output_type": "display_data", "metadata": {},
+                          "data": {"text/markdown": "**Correct**"}}]
+    asked = _code("check('E1', 1.0)", 1)
+    asked["outputs"] = [{"output_type": "stream", "name": "stdout", "text": "try again\n"}]
+    source = _nb(
+        _md(":::{exercise} E1\nQuestion.\n:::", 0), asked,
+        _md("```{solution-start} E1\n:class: dropdown\n```", 2),
+        _md("Work it out: 42.", 5), answer,
+        _md("```{solution-end}\n```\nAfter the solution.", 4),
+    )
+    full = notebooks.reader_notebook(source, {})
+    by_id = {c["id"]: c for c in full["cells"]}
+    assert by_id["m5"]["metadata"]["jupyter"] == {"source_hidden": True}
+    assert by_id["c3"]["metadata"]["jupyter"] == {"source_hidden": True, "outputs_hidden": True}
+    assert by_id["c3"]["outputs"] == [] and "Correct" not in json.dumps(full)
+    # the exercise, its check cell and what follows the solution stay open
+    assert "jupyter" not in by_id["c1"]["metadata"] and by_id["c1"]["outputs"]
+    assert not any("jupyter" in c["metadata"] for c in full["cells"]
+                   if "After the solution." in "".join(c["source"]))
+    import nbformat
+    nbformat.validate(nbformat.from_dict(full))
