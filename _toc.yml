@@ -34,5 +34,6 @@ parts:
           - file: book/api/widgets
           - file: book/api/exercises
           - file: book/api/book
+      - file: book/printed_digits
       - file: book/execution_status
       - file: book/notices

@@ -17,6 +17,9 @@ import pytest
 BOOK = Path(__file__).resolve().parents[2] / "book"
 NOTEBOOKS = sorted(BOOK.glob("*.ipynb"))
 GLUE_TEXT = re.compile(r"\{glue(?::text)?\}`(?P<name>[^`:]+)(?::(?P<spec>[^`]*))?`")
+# the same from another page of the book: {glue:text}`13_5_restricted_staging.ipynb::name:.1f`
+GLUE_FROM = re.compile(
+    r"\{glue(?::text)?\}`(?P<doc>[\w.]+\.ipynb)::(?P<name>[^`:]+)(?::(?P<spec>[^`]*))?`")
 # a decimal number (with thousands separators, an exponent) as it is printed
 FLOAT = re.compile(r"(?<![\w.])-?\d[\d,]*\.\d+(?:[eE][-+]?\d+)?(?![\w.])")
 MAX_SIGNIFICANT = 7
@@ -38,14 +41,20 @@ def _glued(nb):
     return out
 
 
-def _shown(nb):
-    """Glue name -> every format spec it is shown with in the markdown and figure captions."""
+def _shown(nb, path):
+    """Glue name -> every format spec it is shown with in the markdown and figure captions,
+    its own notebook's and those of the book's other pages that show it (``path::name``)."""
     specs = {}
     for cell in nb["cells"]:
         caption = cell["metadata"].get("mystnb", {}).get("figure", {}).get("caption", "")
         text = _text(cell["source"]) if cell["cell_type"] == "markdown" else caption
         for m in GLUE_TEXT.finditer(text):
             specs.setdefault(m["name"], set()).add(m["spec"] or "")
+    for page in sorted(BOOK.glob("*.md")):
+        for m in GLUE_FROM.finditer(page.read_text(encoding="utf-8")):
+            if m["doc"] == path.name:
+                # a cross-page text role needs a spec (myst-nb splits at the last colon)
+                specs.setdefault(m["name"], set()).add("" if m["spec"] == "s" else m["spec"])
     return specs
 
 
@@ -59,7 +68,7 @@ def test_each_glued_number_carries_only_the_digits_its_text_shows(path):
     # Every time: a value glued at 5 decimals and shown at 3 too would be rounded twice there
     # (7.928502 glued as 7.9285 shows as 7.928, not 7.929), so each precision has its name.
     nb = json.loads(path.read_text(encoding="utf-8"))
-    glued, shown = _glued(nb), _shown(nb)
+    glued, shown = _glued(nb), _shown(nb, path)
     problems = []
     for name, specs in sorted(shown.items()):
         if name not in glued:
@@ -80,7 +89,7 @@ def test_each_glued_number_carries_only_the_digits_its_text_shows(path):
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
 def test_every_glued_number_is_shown(path):
     nb = json.loads(path.read_text(encoding="utf-8"))
-    shown = _shown(nb)
+    shown = _shown(nb, path)
     numbers = []
     for name, text in _glued(nb).items():
         try:
