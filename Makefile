@@ -74,10 +74,14 @@ endif
 	touch $@
 
 # The same book with every solution removed (sphinx-exercise's hide_solutions).
+# `make book-student COURSE=course.toml`: for a course, whose assessed exercises then ship
+# without their solvers (their check() judges form and units only); it always rebuilds.
+COURSE ?=
 book-student: $(STUDENT_STAMP)
-$(STUDENT_STAMP): $(BOOK_STAMP)
-	$(BIN)/python tools/student_edition.py $(STUDENT_HTML)
-	touch $@
+$(STUDENT_STAMP): $(BOOK_STAMP) $(if $(COURSE),FORCE)
+	rm -f $(STUDENT_STAMP)
+	$(BIN)/python tools/student_edition.py $(STUDENT_HTML) $(if $(COURSE),--course $(COURSE))
+	$(if $(COURSE),,touch $@)
 
 # In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
 test: $(STAMP) lint prose unit nbval check-book check-student browser

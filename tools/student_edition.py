@@ -21,6 +21,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from rocketlib.grade import Course
+
 STUDENT_EDITION = {
     "hide_solutions": True,
     "html_copy_source": False,  # the page sources in _sources/ hold the solutions
@@ -31,8 +33,11 @@ STUDENT_EDITION = {
 WORK_DIR = Path("_build/.student-work")  # doctrees, jupyter_execute/: never published
 
 
-def main(outdir="_build/student/html", builder="html"):
+def main(outdir="_build/student/html", builder="html", course=None):
     from jupyter_book.sphinx import build_sphinx
+
+    # a course's assessed exercises (course.toml): their solvers stay out of the edition
+    assessed = list(Course.from_toml(course).assessed) if course else []
 
     outdir = Path(outdir)
     if outdir.resolve().is_relative_to(WORK_DIR.resolve()):
@@ -46,6 +51,7 @@ def main(outdir="_build/student/html", builder="html"):
             "external_toc_path": "_toc.yml",
             "latex_individualpages": False,
             **STUDENT_EDITION,
+            "live_assessed": assessed,
         },
         builder=builder,
         warningiserror=True,
@@ -71,5 +77,8 @@ if __name__ == "__main__":
     parser.add_argument("outdir", nargs="?", default="_build/student/html")
     parser.add_argument("--builder", default="html", choices=["html", "singlehtml"],
                         help="singlehtml: one page, for `make pdf-student`")
+    parser.add_argument("--course", type=Path,
+                        help="the course file (course.toml) whose assessed exercises the "
+                             "edition ships without solvers (make book-student COURSE=...)")
     args = parser.parse_args()
-    sys.exit(main(args.outdir, args.builder))
+    sys.exit(main(args.outdir, args.builder, args.course))

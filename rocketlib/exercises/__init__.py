@@ -39,7 +39,13 @@ the draw) beneath them; the exercises themselves are written once each, in
 from rocketlib.exercises import catalogue as _catalogue  # noqa: F401  (registers the exercises)
 from rocketlib.exercises.checker import check
 from rocketlib.exercises.model import UNITS, CheckResult, Exercise, ExerciseList, Part, PartCheck
-from rocketlib.exercises.registry import EXERCISES, exercise, list_exercises, variant
+from rocketlib.exercises.registry import (
+    EXERCISES,
+    GradedByInstructor,
+    exercise,
+    list_exercises,
+    variant,
+)
 from rocketlib.exercises.variants import Parameter, Variant, seed_for
 
 __all__ = [
@@ -48,6 +54,7 @@ __all__ = [
     "CheckResult",
     "Exercise",
     "ExerciseList",
+    "GradedByInstructor",
     "Parameter",
     "Part",
     "PartCheck",

@@ -15,7 +15,7 @@ from types import MappingProxyType
 from rocketlib._validation import require_real
 from rocketlib.constants import G0
 from rocketlib.exercises.model import UNITS, CheckResult, PartCheck
-from rocketlib.exercises.registry import EXERCISES, solution
+from rocketlib.exercises.registry import EXERCISES, GradedByInstructor, solution
 from rocketlib.exercises.variants import require_seed
 
 __all__ = ["check"]
@@ -54,22 +54,36 @@ def _swapped_isp_hint(part, expected, value_si_other):
     return None
 
 
+def _unit_verdict(part, unit):
+    """The verdict on ``unit`` alone for ``part``, or None where it is one of its dimension."""
+    dimension, _ = _unit_size(unit)
+    if not part.unit:
+        return PartCheck(part.name, False, f"Not yet: this is a pure number; {unit} is a "
+                         f"unit of {dimension}. Give it without a unit.")
+    if dimension != UNITS[part.unit][0]:
+        return PartCheck(part.name, False, f"Not yet: this asks for a {UNITS[part.unit][0]} "
+                         f"(in {part.unit}); {unit} is a unit of {dimension}.")
+    return None
+
+
+def _form(part, value, unit):
+    """The verdict on one part of an assessed exercise: its form and unit, never its value."""
+    wrong = None if unit is None else _unit_verdict(part, unit)
+    if wrong is not None:
+        return wrong
+    if part.integer and not float(value).is_integer():
+        return PartCheck(part.name, False, "Not yet: a whole number is expected.")
+    return PartCheck(part.name, False, "Recorded; graded by your instructor.")
+
+
 def _judge(part, expected, value, unit):
     """The verdict on one part; ``value`` as given, in ``unit`` (None: the part's unit)."""
     if unit is not None:
         dimension, size = _unit_size(unit)
-        if not part.unit:
-            return PartCheck(part.name, False, f"Not yet: this is a pure number; {unit} is a "
-                             f"unit of {dimension}. Give it without a unit.")
-        if dimension != UNITS[part.unit][0]:
-            hint = _swapped_isp_hint(part, expected, value * size)
-            if hint is not None:
-                return hint
-            return PartCheck(
-                part.name, False,
-                f"Not yet: this asks for a {UNITS[part.unit][0]} (in {part.unit}); {unit} is a "
-                f"unit of {dimension}.",
-            )
+        wrong = _unit_verdict(part, unit)
+        if wrong is not None:
+            hint = None if not part.unit else _swapped_isp_hint(part, expected, value * size)
+            return wrong if hint is None else hint
         value_si = value * size
     else:
         value_si = value
@@ -222,11 +236,13 @@ def check(exercise_id, answer, unit=None, *, seed=None):
                 _unit_size(unit)
             given = {exercise.parts[0].name: (require_real("answer", answer), unit)}
 
-    expected = solution(exercise_id, seed)
-    verdicts = tuple(
-        _judge(part, expected[part.name], *given[part.name])
-        for part in exercise.parts
-        if part.name in given
-    )
+    try:
+        expected = solution(exercise_id, seed)
+    except GradedByInstructor:  # a student edition built for a course: form and unit only
+        verdicts = tuple(_form(part, *given[part.name]) for part in exercise.parts
+                         if part.name in given)
+    else:
+        verdicts = tuple(_judge(part, expected[part.name], *given[part.name])
+                         for part in exercise.parts if part.name in given)
     unchecked = tuple(name for name in exercise.part_names if name not in given)
     return CheckResult(exercise_id, verdicts, unchecked)

@@ -49,7 +49,18 @@ from types import MappingProxyType
 from rocketlib.exercises.model import DIFFICULTIES, KINDS, Exercise, ExerciseList, Part
 from rocketlib.exercises.variants import Parameter, Variant, check_template, render
 
-__all__ = ["EXERCISES", "exercise", "list_exercises", "solution", "variant"]
+__all__ = ["EXERCISES", "GradedByInstructor", "exercise", "list_exercises", "solution",
+           "variant"]
+
+
+class GradedByInstructor(LookupError):
+    """The answer of an assessed exercise, which this copy of rocketlib does not hold.
+
+    A student edition built for a course (``make book-student COURSE=course.toml``) ships
+    the solvers of the course's assessed exercises as a stub raising this, so neither
+    :func:`solution` nor the browser can reveal their answers; the instructor's
+    ``python -m rocketlib.grade`` grades them with the full library.
+    """
 
 _REGISTRY: dict[str, Exercise] = {}
 _SOLVERS: dict[str, Callable[..., dict]] = {}

@@ -11,6 +11,8 @@ import inspect
 import json
 import re
 import shutil
+import subprocess
+import sys
 import zipfile
 from types import SimpleNamespace
 
@@ -257,3 +259,71 @@ def test_instructor_notebook_collapses_gated_solutions_without_their_outputs():
                    if "After the solution." in "".join(c["source"]))
     import nbformat
     nbformat.validate(nbformat.from_dict(full))
+
+
+# --- a course's student edition: the assessed exercises ship without their solvers ----------
+
+ASSESSED = ("E13.4.5", "P13.3")
+
+
+def test_strip_assessed_leaves_a_stub_for_each_assessed_solver_and_the_rest_as_it_was():
+    source = (runtime.ROOT / runtime.CATALOGUE).read_text(encoding="utf-8")
+    stripped = runtime.strip_assessed(source, ASSESSED)
+
+    def solvers(text):
+        out = {}
+        for node in ast.parse(text).body:
+            if isinstance(node, ast.FunctionDef):
+                for deco in node.decorator_list:
+                    if isinstance(deco, ast.Call) and getattr(deco.func, "id", "") == "exercise":
+                        out[deco.args[0].value] = node
+        return out
+
+    before, after = solvers(source), solvers(stripped)
+    assert set(before) == set(after)  # every exercise still registered
+    for exercise_id in before:
+        if exercise_id in ASSESSED:  # the body is the stub alone (after a docstring, if any)
+            body = [ast.unparse(n) for n in after[exercise_id].body
+                    if not isinstance(n, ast.Expr)]
+            assert body == [f"raise GradedByInstructor({exercise_id!r})"], body
+            assert (after[exercise_id].args.kwonlyargs == []) == (
+                before[exercise_id].args.kwonlyargs == [])  # the signature kept
+        else:
+            assert ast.dump(after[exercise_id]) == ast.dump(before[exercise_id]), exercise_id
+    assert "payload_for_delta_v(dv, PROBLEM_13_2.stages)" in source
+    assert "payload_for_delta_v(dv, PROBLEM_13_2.stages)" not in stripped
+    with pytest.raises(ValueError, match=r"does not define: \['E99.1'\]"):
+        runtime.strip_assessed(source, ("E99.1",))
+
+
+def test_a_course_wheel_checks_assessed_answers_for_form_only(tmp_path):
+    wheel = runtime._rocketlib_wheel(tmp_path, ASSESSED)
+    with zipfile.ZipFile(wheel) as z:
+        shipped = z.read(runtime.CATALOGUE.as_posix()).decode()
+    assert "GradedByInstructor('E13.4.5')" in shipped and "GradedByInstructor('P13.3')" in shipped
+    script = f"""
+import sys
+sys.path.insert(0, {str(wheel)!r})
+import rocketlib
+from rocketlib.exercises import GradedByInstructor, check
+from rocketlib.exercises.registry import solution
+assert rocketlib.__file__.startswith({str(wheel)!r}), rocketlib.__file__
+try:
+    solution("E13.4.5")
+except GradedByInstructor:
+    pass
+else:
+    raise SystemExit("the assessed answer was reached")
+print(check("E13.4.5", 2000.0))
+print(check("E13.4.5", (2.0, "s")))
+print(check("P13.3", (2.5, "t")))
+print(check("E13.2.2", (7.76, "km/s")))
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    lines = done.stdout.splitlines()
+    assert lines[0] == "E13.4.5: Recorded; graded by your instructor."
+    assert lines[1].startswith("E13.4.5: Not yet: this asks for a mass")  # the unit still is
+    assert lines[2] == "P13.3: Recorded; graded by your instructor."
+    assert lines[3] == "E13.2.2: Correct (within 0.5 %)."  # practice: self-checked as before

@@ -211,3 +211,20 @@ def test_student_edition_has_no_solution(sources):
                 assert not named, f"{name} names a solution's label"
     # the scan read the student wheel's code (a member of an archive), not its zipped bytes
     assert any("rocketlib/exercises/catalogue.py" in name for name in read)
+
+
+def test_a_course_edition_ships_no_solver_of_an_assessed_exercise(sources):
+    """Built for a course (`make book-student COURSE=course.toml`), every copy of rocketlib the
+    edition ships (the live figures' wheel, JupyterLite's) has a stub for each assessed solver."""
+    manifest = json.loads((STUDENT / "_static" / "live" / "manifest.json").read_text())
+    assessed = manifest.get("assessed")
+    if not assessed:
+        pytest.skip("this student edition was built for no course (make book-student COURSE=...)")
+    official = official_runtime()
+    copies = [(name, text) for path in sorted(PUBLISHED.rglob("*.whl"))
+              for name, text in readable(path, official)
+              if name.endswith("rocketlib/exercises/catalogue.py")]
+    assert len(copies) >= 2, [name for name, _ in copies]  # _static/live/wheels and _lite
+    for name, text in copies:
+        stubs = set(re.findall(r"raise GradedByInstructor\('([^']+)'\)", text))
+        assert stubs == set(assessed), f"{name}: stubs for {sorted(stubs)}, assessed {assessed}"

@@ -147,7 +147,7 @@ def _finish(app, exception):
     if not app.live_ok:
         return
     dest = Path(app.outdir) / "_static" / "live"
-    manifest = runtime.assemble(dest)
+    manifest = runtime.assemble(dest, assessed=tuple(app.config.live_assessed))
     for name in ASSETS:
         shutil.copy2(HERE / name, dest / name)
     manifest = runtime.stamp(dest)  # the files' own id, for the readers' Cache Storage
@@ -166,6 +166,9 @@ def _finish(app, exception):
 def setup(app):
     # False: the book without its live parts (no button, no runtime, no JupyterLite)
     app.add_config_value("live_book", True, "env", [bool])
+    # A course's assessed exercise ids (tools/student_edition.py --course): the shipped
+    # rocketlib wheel holds no solver of those
+    app.add_config_value("live_assessed", [], "env", [list, tuple])
     app.setup_extension("reader_notebooks")  # what JupyterLite serves
     app.connect("config-inited", _wheel_link)
     app.connect("builder-inited", _init)

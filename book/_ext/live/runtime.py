@@ -43,6 +43,7 @@ Makefile can build the static book without the live parts.
 from __future__ import annotations
 
 import argparse
+import ast
 import base64
 import hashlib
 import io
@@ -280,8 +281,49 @@ def rocketlib_wheel_name() -> str:
     return f"{project['name']}-{project['version']}-py3-none-any.whl"
 
 
-def _rocketlib_wheel(dest: Path) -> Path:
-    """rocketlib's wheel, built from a copy of the working tree (which it leaves untouched)."""
+CATALOGUE = Path("rocketlib") / "exercises" / "catalogue.py"
+
+
+def strip_assessed(source: str, assessed) -> str:
+    """``catalogue.py``'s source with the solver of each exercise in ``assessed`` a stub.
+
+    A student edition built for a course ships no answer to an assessed exercise: each
+    ``@exercise("ID", ...)`` solver whose id is in ``assessed`` keeps its signature and its
+    registration (statement, parts, variants), and its body becomes ``raise
+    GradedByInstructor(...)``, so ``check()`` judges form and units only. Every other line
+    is kept as it is. An id that is not there is an error, not a silent no-op.
+    """
+    tree = ast.parse(source)
+    lines = source.splitlines(keepends=True)
+    found = {}
+    for node in tree.body:
+        if not isinstance(node, ast.FunctionDef):
+            continue
+        for deco in node.decorator_list:
+            if (isinstance(deco, ast.Call) and getattr(deco.func, "id", None) == "exercise"
+                    and deco.args and isinstance(deco.args[0], ast.Constant)
+                    and deco.args[0].value in assessed):
+                found[deco.args[0].value] = node
+    missing = sorted(set(assessed) - set(found))
+    if missing:
+        raise ValueError(f"assessed names exercises the catalogue does not define: {missing}")
+    for exercise_id, node in sorted(found.items(), key=lambda item: -item[1].lineno):
+        first, last = node.body[0].lineno - 1, node.end_lineno
+        if isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant):
+            first = node.body[0].end_lineno  # keep a docstring
+        lines[first:last] = [f"    raise GradedByInstructor({exercise_id!r})  # assessed\n"]
+    text = "".join(lines)
+    return text.replace("from rocketlib.exercises.registry import exercise\n",
+                        "from rocketlib.exercises.registry import GradedByInstructor, exercise\n",
+                        1)
+
+
+def _rocketlib_wheel(dest: Path, assessed=()) -> Path:
+    """rocketlib's wheel, built from a copy of the working tree (which it leaves untouched).
+
+    With ``assessed`` (exercise ids), the copy's solvers of those exercises are stubs
+    (:func:`strip_assessed`): the wheel of a student edition built for a course.
+    """
     with tempfile.TemporaryDirectory() as tmp:
         source = Path(tmp) / "src"
         source.mkdir()
@@ -289,6 +331,10 @@ def _rocketlib_wheel(dest: Path) -> Path:
             shutil.copy2(ROOT / name, source / name)
         shutil.copytree(ROOT / "rocketlib", source / "rocketlib",
                         ignore=shutil.ignore_patterns("__pycache__"))
+        if assessed:
+            catalogue = source / CATALOGUE
+            catalogue.write_text(strip_assessed(catalogue.read_text(encoding="utf-8"), assessed),
+                                 encoding="utf-8")
         done = subprocess.run(
             [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
              "-w", tmp, str(source)], capture_output=True, text=True,
@@ -395,14 +441,15 @@ def stamp(dest: Path) -> dict:
     return manifest
 
 
-def assemble(dest: Path, tests: bool = False) -> dict:
+def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
     """Copy the verified closure into ``dest`` (pyodide/ and wheels/) and describe it.
 
     ``manifest.json`` there lists what a live figure loads (``packages``, the closure of
     ``[book] pyodide_packages``, and ``wheels``: ``[book] wheels`` and rocketlib's), and
     what only the notebooks in JupyterLite need besides (``lite_packages``,
     ``lite_wheels``), and, with ``tests``, the wheels of the unit tests under Pyodide
-    (``test_wheels``).
+    (``test_wheels``). With ``assessed`` (a course's assessed exercise ids) rocketlib's wheel
+    holds no solver of those (:func:`strip_assessed`).
     """
     fetch(tests=tests)
     official = lock()
@@ -425,7 +472,7 @@ def assemble(dest: Path, tests: bool = False) -> dict:
     test_wheels = [w for w, _ in PINS["tests"]["wheels"]] if tests else []
     for wheel in book_wheels + lite_wheels + test_wheels:
         shutil.copy2(CACHE / "wheels" / wheel, wheel_dir / wheel)
-    rocketlib = _rocketlib_wheel(wheel_dir)
+    rocketlib = _rocketlib_wheel(wheel_dir, assessed)
     manifest = {
         "pyodide": PINS["pyodide"]["version"],
         "packages": names,
@@ -433,11 +480,17 @@ def assemble(dest: Path, tests: bool = False) -> dict:
         "lite_packages": [k for k in shipped if k not in names],
         "lite_wheels": lite_wheels,
         **({"test_wheels": test_wheels} if tests else {}),
+        **({"assessed": sorted(assessed)} if assessed else {}),
     }
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["fontcache"] = _font_cache(dest, official)
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["bytecode"] = _bytecode(dest, official)
+    if assessed and manifest["bytecode"]:  # compiled from the full sources: none of exercises/
+        with zipfile.ZipFile(dest / manifest["bytecode"]["site"]) as z:
+            if any("/rocketlib/exercises/" in n for n in z.namelist()):
+                raise RuntimeError("the live figures' bytecode holds rocketlib.exercises, "
+                                   "whose assessed solvers a course's student edition leaves out")
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     return stamp(dest)
 
