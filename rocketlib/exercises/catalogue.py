@@ -826,6 +826,41 @@ def _e13_6_3():
             "eta": top.multiplier}
 
 
+@exercise(
+    "E13.6.4",
+    section="13.6",
+    difficulty="challenge",
+    kind="derivation",
+    title="Identical stages: the optimum is the restricted solution",
+    question=(
+        "Take N stages with one specific impulse and one structural ratio. (i) Show from Eqs. "
+        "(13.86) and (13.87) that the optimum gives every stage the same mass ratio, "
+        "n = exp(v_bo / (N Isp g0)), so that each stage has the same payload ratio: the "
+        "similar stages of Section 13.5 are already optimal. (ii) Check it with three stages "
+        "of Isp = {isp} s and structural ratio {structural_ratio} that carry {payload_mass} kg "
+        "to {delta_v_kms} km/s: find (a) the mass ratio of each stage and (b) the total mass."
+    ),
+    parts=(
+        Part("n", "mass ratio of each stage", rel_tol=0.002),
+        Part("total_mass", "total mass", "kg", rel_tol=0.005),
+    ),
+    parameters=(
+        Parameter("isp", default=350, low=300, high=420, unit="s", decimals=0),
+        Parameter("structural_ratio", default=0.10, low=0.07, high=0.13, unit="", decimals=2),
+        Parameter("payload_mass", default=1000, low=500, high=5000, unit="kg", decimals=0),
+        Parameter("delta_v_kms", default=7, low=6, high=8, unit="km/s", decimals=1),
+    ),
+    # each stage below 1/eps (a payload left to carry), the vehicle 4 to 500 payloads
+    answer_range={"n": (1.5, 8.0), "total_mass": (2e3, 2.5e6)},
+    valid=lambda v: math.exp(v["delta_v_kms"] * 1e3 / (3 * v["isp"] * G0))
+    < 0.9 / v["structural_ratio"],
+)
+def _e13_6_4(*, isp, structural_ratio, payload_mass, delta_v_kms):
+    r = optimal_staging(delta_v_kms * 1e3, isp=[isp] * 3, structural_ratio=[structural_ratio] * 3,
+                        payload_mass=payload_mass)
+    return {"n": r.mass_ratios[0], "total_mass": r.total_mass}
+
+
 # ---------------------------------------------------------------------------------------------
 # Beyond the chapter: the page "To orbit" (book/to_orbit.ipynb), section "orbit"
 # ---------------------------------------------------------------------------------------------

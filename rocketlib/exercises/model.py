@@ -54,9 +54,10 @@ A warm-up applies one equation once; a standard exercise chains a few steps or r
 back; a challenge needs a simulation aimed at a target, a search, or a design choice.
 """
 
-KINDS = ("calculation", "figure reading", "design")
-"""What an exercise asks a student to do: compute a number, read one off a live figure, or
-choose a design (the lightest vehicle, the best split) that meets a requirement."""
+KINDS = ("calculation", "figure reading", "design", "derivation")
+"""What an exercise asks a student to do: compute a number, read one off a live figure,
+choose a design (the lightest vehicle, the best split) that meets a requirement, or derive
+a result from the chapter's equations (and then check it with a number)."""
 
 PART_KINDS = ("", "specific impulse", "exhaust velocity")
 """What :attr:`Part.kind` may say; the two named kinds get the Isp <-> c = Isp g0 hint."""

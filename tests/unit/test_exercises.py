@@ -194,6 +194,12 @@ def _independent(exercise_id):
         # y^2 + 2 eta x = 0 there (Eq. 13.66), eta = -(2/3) / (2/sqrt 3) = -1/sqrt 3
         return {"f_max": 2 / (3 * math.sqrt(3)), "f_min": -2 / (3 * math.sqrt(3)),
                 "eta": -1 / math.sqrt(3)}
+    if exercise_id == "E13.6.4":
+        # identical stages: n = exp(v / (N c)) each (the derivation), and by Eqs. (13.38)
+        # and (13.46) the restricted vehicle, m0 = m_PL ((1 + lambda) / lambda)^N
+        n = math.exp(7e3 / (3 * 350 * G0))
+        lam = (1 - 0.10 * n) / (n - 1)
+        return {"n": n, "total_mass": 1000 * ((1 + lam) / lam) ** 3}
     if exercise_id.startswith("EO."):
         return _independent_orbit(exercise_id)
     raise KeyError(exercise_id)
