@@ -622,10 +622,16 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     _files(browser, "clear")
     browser.refresh()
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-CodeCell"))
-    editor = WebDriverWait(browser, 30).until(lambda d: d.find_elements(
-        By.CSS_SELECTOR, ".jp-CodeCell .cm-content"))[0]
-    editor.click()
-    editor.send_keys(Keys.END, Keys.ENTER, mark)
+
+    def type_the_mark(d):
+        editor = d.find_elements(By.CSS_SELECTOR, ".jp-CodeCell .cm-content")[0]
+        editor.click()
+        editor.send_keys(Keys.END, Keys.ENTER, mark)
+        return True
+
+    # JupyterLab may draw a cell again while it settles: find the editor again if it did
+    WebDriverWait(browser, 30, ignored_exceptions=(WebDriverException, IndexError)).until(
+        type_the_mark)
     # no save asked for: the autosave (book/_ext/live/lite.py, AUTOSAVE_S) keeps it
     saved = WebDriverWait(browser, 3 * lite.AUTOSAVE_S, poll_frequency=0.5).until(
         lambda d: (_files(d, "get", name) or {}).get("content"))
