@@ -618,6 +618,8 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     """Type into a cell, reload without saving: the edit is there. Then download the file."""
     name = "exercises_13_2.ipynb"
     mark = "# my own note, typed in JupyterLite"
+    browser.get_log("performance")  # only this test's requests are checked below
+    PrefixHandler.requests.clear()
     _open_from_its_page(browser, server, name)
     _files(browser, "clear")
     browser.refresh()
