@@ -433,7 +433,8 @@ def _e13_4_4():
     kind="calculation",
     title="What a launch site near the equator is worth",
     question=(
-        "Launch the vehicle of Problem 13.2 due east from Kourou (latitude 5.2 deg) instead "
+        f"Launch the vehicle of Problem 13.2 due east from Kourou (latitude "
+        f"{KOUROU.latitude_deg} deg) instead "
         "of Kennedy Space Center, with the same orbit and losses. How much more payload "
         "does it carry?"
     ),
@@ -885,13 +886,13 @@ def _capstone_sizing(**change):
 
 _THE_PAGES_SIZING = (
     "Example 13.7's stage technology (Isp 400, 350 and 300 s; structural ratios 0.10, 0.15 "
-    "and 0.20; 5000 kg payload), stage thrusts of 1.4, 1.0 and 0.8 times the weight each "
-    "lights with, 3 m across, C_D = 0.5 and the pitchover at 130 m. It is sized first by "
+    "and 0.20; 5000 kg payload), stage thrusts of {0}, {1} and {2} times the weight each "
+    "lights with, {d:.0f} m across, C_D = 0.5 and the pitchover at 130 m. It is sized first by "
     "Problem 13.2's budget for its orbit and launch site, then by its own flights into the "
     "orbit (engines cut when the apogee reaches the orbit, the pitchover aimed for a level "
     "cutoff, a coast up and a burn at apogee, all in the field mu = g0 R_E^2) until 0 to "
     "1 m/s is left over"
-)
+).format(*TO_ORBIT_VEHICLE.thrust_to_weight, d=TO_ORBIT_VEHICLE.diameter)
 
 
 def _p13_2_vehicle():
@@ -921,9 +922,11 @@ def _p13_2_flight(payload_mass):
     question=(
         "Take Problem 13.2's two stages (two 525,000 kg boosters holding 450,000 kg of "
         "propellant each, Isp 290 s; then 600,000 kg of propellant and 30,000 kg dry at "
-        "Isp 450 s) with its printed payload of 114,000 kg. Give stage 1 a thrust of 1.4 "
-        "times that vehicle's liftoff weight and stage 2 a thrust of 1.2 times the weight it "
-        "lights with, and keep these engines whatever the payload. The vehicle is 8 m across "
+        "Isp 450 s) with its printed payload of 114,000 kg. Give stage 1 a thrust of "
+        f"{PROBLEM_13_2_ENGINES.thrust_to_weight[0]} times that vehicle's liftoff weight and "
+        f"stage 2 a thrust of {PROBLEM_13_2_ENGINES.thrust_to_weight[1]} times the weight it "
+        "lights with, and keep these engines whatever the payload. The vehicle is "
+        f"{PROBLEM_13_2_ENGINES.diameter:.0f} m across "
         "with C_D = 0.5 and pitches over at 130 m. Launch it due east from 28.5 deg into a "
         "circular 300 km orbit as this page does: engines cut when the apogee reaches 300 km, "
         "the pitchover aimed so that the cutoff is level, a coast up to the apogee and a burn "
@@ -974,9 +977,10 @@ def _eo_2():
     title="Move the launch site to Kourou",
     question=(
         "Size the vehicle of this page again for a circular 300 km orbit, but launched due "
-        "east from Kourou, at latitude 5.2 deg, instead of 28.5 deg (its orbit is then "
-        "inclined 5.2 deg): " + _THE_PAGES_SIZING + ". What is the liftoff mass of the final "
-        "vehicle, and how much speed does the earth's rotation give its flight to cutoff?"
+        f"east from Kourou, at latitude {KOUROU.latitude_deg} deg, instead of 28.5 deg (its "
+        f"orbit is then inclined {KOUROU.latitude_deg} deg): " + _THE_PAGES_SIZING
+        + ". What is the liftoff mass of the final vehicle, and how much speed does the "
+        "earth's rotation give its flight to cutoff?"
     ),
     parts=(
         Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.003),
