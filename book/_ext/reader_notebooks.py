@@ -178,31 +178,40 @@ def _is_solution_end(cell):
         r"^[:`]{3,}\{solution-end\}", "".join(cell["source"]), re.M)
 
 
-def _drop_solutions(cells):
-    """Remove {solution} fences and gated solutions, code cells and all."""
-    kept, inside = [], False
+def _gated(cells):
+    """Each cell with its place in a gated solution: "start", "inside", "end" or None."""
+    inside = False
     for cell in cells:
         if _is_solution_start(cell):
             inside = True
+            yield cell, "start"
+        elif inside and _is_solution_end(cell):
+            inside = False
+            yield cell, "end"
+        else:
+            yield cell, "inside" if inside else None
+
+
+def _drop_solutions(cells):
+    """Remove {solution} fences and gated solutions, code cells and all."""
+    kept = []
+    for cell, place in _gated(cells):
+        if place == "start":
             text = "".join(cell["source"])
             before = re.split(r"^[:`]{3,}\{solution-start\}", text, flags=re.M)[0]
             if before.strip():
                 kept.append(dict(cell, source=before))
-            continue
-        if inside:
-            if _is_solution_end(cell):
-                inside = False
-                after = re.split(r"^[:`]{3,}\s*$", "".join(cell["source"]), maxsplit=1, flags=re.M)
-                rest = after[-1] if len(after) > 1 else ""
-                if rest.strip():
-                    kept.append(dict(cell, source=rest))
-            continue
-        if cell["cell_type"] == "markdown":
-            text = "".join(cell["source"])
-            text = re.sub(r"^(?P<f>[:`]{3,})\{solution\}.*?^(?P=f)\s*$", "", text,
-                          flags=re.M | re.S)
-            cell = dict(cell, source=text)
-        kept.append(cell)
+        elif place == "end":
+            after = re.split(r"^[:`]{3,}\s*$", "".join(cell["source"]), maxsplit=1, flags=re.M)
+            rest = after[-1] if len(after) > 1 else ""
+            if rest.strip():
+                kept.append(dict(cell, source=rest))
+        elif place is None:
+            if cell["cell_type"] == "markdown":
+                text = re.sub(r"^(?P<f>[:`]{3,})\{solution\}.*?^(?P=f)\s*$", "",
+                              "".join(cell["source"]), flags=re.M | re.S)
+                cell = dict(cell, source=text)
+            kept.append(cell)
     return kept
 
 
@@ -213,15 +222,8 @@ def _collapse_solutions(cells):
     the exercise first, not its answer and a stored "Correct": JupyterLab and JupyterLite
     show a collapsed cell as a bar to click open (``metadata.jupyter``, nbformat 4.4).
     """
-    inside = False
-    for cell in cells:
-        if _is_solution_start(cell):
-            inside = True
-            continue
-        if inside and _is_solution_end(cell):
-            inside = False
-            continue
-        if inside:
+    for cell, place in _gated(cells):
+        if place == "inside":
             hidden = {"source_hidden": True}
             if cell["cell_type"] == "code":
                 hidden["outputs_hidden"] = True
