@@ -193,11 +193,12 @@ LIVE_TEST_RUNTIME := .cache/live/test-runtime
 test-live: book unit-pyodide
 	LIVE_ALL=1 $(BIN)/python -m pytest tests/browser/test_live.py
 
-# Every page again: in the dark colour theme (axe-core; `make test` checks the light one) and at
-# phone size (390 x 844), with full-page screenshots of both themes and the phone in
+# Every page (`make test` opens one page of each kind): in both colour themes (axe-core) and
+# at phone size (390 x 844), with full-page screenshots of both themes and the phone in
 # _build/screenshots/ to look at. `.ci/run` runs it.
 test-pages: book $(NPM_STAMP)
-	BOOK_THEMES=dark BOOK_PHONE=1 BOOK_SCREENSHOTS=1 $(BIN)/python -m pytest $(XDIST) \
+	BOOK_ALL_PAGES=1 BOOK_THEMES=light,dark BOOK_PHONE=1 BOOK_SCREENSHOTS=1 \
+		$(BIN)/python -m pytest $(XDIST) \
 		tests/browser/test_browser.py \
 		-k "test_page or test_phone_layout"
 

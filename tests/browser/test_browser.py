@@ -1,18 +1,19 @@
-"""The built book as readers see it: headless Chromium opens every page of _build/html.
+"""The built book as readers see it: headless Chromium opens the pages of _build/html.
 
 `make browser` (part of `make test`, after `make book`) serves _build/html on 127.0.0.1 and
-checks on every page: no console error; every request goes to that server and succeeds
-(nothing from any other host: MathJax and all scripts are in the build); every image and
-stylesheet loads; every math element is typeset by MathJax and no raw TeX is left in the
-text; no widget placeholder or widget text repr shows, and each interactive figure's section
-shows an image; every link into the book resolves, down to its #fragment. Print media hides
-the navigation. Full-page screenshots, light and dark, go to _build/screenshots/.
+opens one page of each kind (SAMPLE; `make test-pages` opens every page). On each: no
+console error; every request goes to that server and succeeds (nothing from any other host:
+MathJax and all scripts are in the build); every image and stylesheet loads; every math
+element is typeset by MathJax and no raw TeX is left in the text; no widget placeholder or
+widget text repr shows, and each interactive figure's section shows an image; every link
+into the book resolves, down to its #fragment. Print media hides the navigation.
+Full-page screenshots, light and dark, go to _build/screenshots/.
 
 Accessibility: axe-core (locked in tools/npm, loaded from .cache/npm, never a CDN) finds
-no serious or critical violation on any page, light (make test) or dark (make test-pages). On
-a phone (390 x 844; make test-pages) no page
-is wider than the screen, a display equation wider than the column scrolls in its own box
-with a visible cue, and figure text stays >= 9 px. Every figure has a text alternative that
+no serious or critical violation, light (make test) and both themes (make test-pages). On
+a phone (390 x 844; make test-pages) no page is wider than the screen, a display equation
+wider than the column scrolls in its own box with a visible cue, and figure text stays
+>= 9 px. Every figure has a text alternative that
 says what it shows (test_figures_have_descriptive_alt). The explorers' controls, drawn by
 the ipywidgets HTML manager from an explorer's state, have slider tracks >= 200 px, labels
 shown whole, and move from the keyboard.
@@ -66,6 +67,18 @@ PAGES = sorted(
     for path in HTML.rglob("*.html")
     if not path.relative_to(HTML).parts[0].startswith("_") and path.name != "index.html"
 )
+# `make test` opens one page of each kind (the five-minute budget); `make test-pages`
+# (BOOK_ALL_PAGES=1, run by .ci/run) opens every page, in both themes and at phone size.
+SAMPLE = (
+    "book/intro.html",  # the front page, and its links to the wheel and the notices
+    "book/13_4_rocket_performance.html",  # a chapter page: a live figure, its explorer, tables
+    "book/exercises_13_5.html",  # an exercise page: statements, hints, solutions
+    "book/to_orbit.html",  # the capstone
+    "book/printed_digits.html",  # numbers glued from other pages
+    "book/api/staging.html",  # an API page (autodoc)
+    "genindex.html",
+)
+CHECKED = PAGES if os.environ.get("BOOK_ALL_PAGES") == "1" else [p for p in PAGES if p in SAMPLE]
 RAW_TEX = re.compile(r"\$\$|\\frac|\\\(|\\\[|\\begin\{")
 # URLs served by the browser itself, not fetched from a host
 INTERNAL = ("data:", "blob:", "about:", "chrome:", "chrome-extension:", "devtools:")
@@ -276,7 +289,7 @@ def save_screenshots(browser, page, screenshots):
     browser.execute_script("document.documentElement.dataset.theme = 'light'")
 
 
-@pytest.mark.parametrize("page", PAGES)
+@pytest.mark.parametrize("page", CHECKED)
 def test_page(page, server, browser, screenshots):
     browser.get_log("browser")
     browser.get_log("performance")
@@ -320,6 +333,11 @@ def test_page(page, server, browser, screenshots):
     assert not sorted(link for link in own_links if not resolves(link)), "links that do not resolve"
 
 
+def test_the_sample_of_make_test_is_of_pages_the_book_has():
+    assert PAGES, f"no pages in {HTML}: run `make book` first"
+    assert set(SAMPLE) <= set(PAGES), sorted(set(SAMPLE) - set(PAGES))
+
+
 def test_root_redirects_to_first_page(server, browser):
     browser.get(server)
     WebDriverWait(browser, 10).until(lambda b: b.current_url.endswith("/book/intro.html"))
@@ -358,7 +376,7 @@ def test_axe_core_is_installed():
 
 
 @pytest.mark.skipif(not PHONE, reason="phone layout: in make test-pages (BOOK_PHONE=1)")
-@pytest.mark.parametrize("page", PAGES)
+@pytest.mark.parametrize("page", CHECKED)
 def test_phone_layout(page, server, browser, screenshots):
     width, height = PHONE_SIZE
     set_viewport(browser, height, width=width, mobile=True)
