@@ -232,6 +232,23 @@ def _collapse_solutions(cells):
             cell.setdefault("metadata", {})["jupyter"] = hidden
 
 
+def _kept(cells, *, student):
+    """The cells a reader notebook keeps: no ``remove-cell``, no solution in the student's."""
+    cells = [c for c in cells if "remove-cell" not in c.get("metadata", {}).get("tags", [])]
+    return _drop_solutions(cells) if student else cells
+
+
+def reader_code(nb: dict, *, student: bool = False) -> list[tuple[int, str]]:
+    """The code cells the reader notebook of ``nb`` keeps, as (index in ``nb``, source).
+
+    That is the program a reader's notebook runs top to bottom; the live book's "Edit and
+    run" cells run from it.
+    """
+    where = {id(cell): i for i, cell in enumerate(nb["cells"])}
+    return [(where[id(cell)], "".join(cell["source"]))
+            for cell in _kept(nb["cells"], student=student) if cell["cell_type"] == "code"]
+
+
 def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
                     titles: dict | None = None) -> dict:
     """The reader's version of one executed book notebook (a new dict).
@@ -241,10 +258,8 @@ def reader_notebook(executed: dict, glue: dict, *, student: bool = False,
     titles = titles or {}
     nb = copy.deepcopy(executed)
     figures = _figure_numbers(nb)
-    cells = [c for c in nb["cells"] if "remove-cell" not in c.get("metadata", {}).get("tags", [])]
-    if student:
-        cells = _drop_solutions(cells)
-    else:
+    cells = _kept(nb["cells"], student=student)
+    if not student:
         _collapse_solutions(cells)
     for cell in cells:
         if cell["cell_type"] == "markdown":

@@ -43,7 +43,8 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.expected_conditions import staleness_of
 from selenium.webdriver.support.ui import WebDriverWait
 
-from rocketlib import G0, simulate_gravity_turn
+from rocketlib import G0, simulate_gravity_turn, sounding_rocket
+from rocketlib.examples import EXAMPLE_13_2
 from rocketlib.widgets import EXPLORERS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,7 +57,8 @@ AXE = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"  # ma
 # axe-core on the live figures' boxes only (the pages themselves: tests/browser/test_browser.py)
 RUN_AXE = """
 const done = arguments[arguments.length - 1];
-axe.run({include: [...document.querySelectorAll('.live-figure')]},
+axe.run({include: [...document.querySelectorAll('.live-figure, .live-cell, .live-cell-editing,'
+                                                + ' .live-cell-output')]},
         {resultTypes: ['violations'], preload: false})
   .then((r) => done(r.violations.filter((v) => ['serious', 'critical'].includes(v.impact))
     .map((v) => ({id: v.id, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5)}))),
@@ -657,3 +659,81 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     assert mark in downloaded.read_text(encoding="utf-8")
     _check_only_the_books_origin(browser, server)
     _files(browser, "clear")
+
+
+def _live_cell(browser, starts_with):
+    """The [data-live-cell] box under the page's code cell whose code starts so."""
+    for box in browser.find_elements(By.CSS_SELECTOR, "[data-live-cell]"):
+        cell = box.find_element(By.XPATH, "./preceding-sibling::div[1]")
+        if cell.find_element(By.CSS_SELECTOR, ".cell_input").text.startswith(starts_with):
+            return box, cell
+    raise AssertionError(f"no live cell under a cell starting {starts_with!r}")
+
+
+def _click(browser, element):
+    """Click ``element`` once it is scrolled to the middle of the window (not under the header)."""
+    browser.execute_script("arguments[0].scrollIntoView({block: 'center'});", element)
+    element.click()
+
+
+def _run_cell(browser, box, cell, code=None, keys=False):
+    """Put ``code`` into the cell's editor (if given), run it, wait for its output."""
+    editor = cell.find_element(By.CSS_SELECTOR, "textarea.live-editor")
+    if code is not None:
+        browser.execute_script("arguments[0].value = arguments[1];", editor, code)
+    before = box.get_attribute("data-live-ran-ms")
+    if keys:
+        editor.send_keys(Keys.CONTROL, Keys.ENTER)
+    else:
+        _click(browser, cell.find_element(By.CSS_SELECTOR, ".live-run"))
+    WebDriverWait(browser, 120, poll_frequency=0.1).until(
+        lambda d: box.get_attribute("data-live-ran-ms") != before or "stopped" in box.text)
+    output = cell.find_element(By.CSS_SELECTOR, ".live-cell-output")
+    return output
+
+
+@needs_all
+def test_example_13_2_edited_and_run_in_place(browser, server):
+    """Edit Example 13.2's thrust in its cell, run, and see the new flight; then a figure."""
+    browser.get_log("performance")
+    PrefixHandler.requests.clear()
+    browser.get(server + PAGES["13.3"])  # Section 13.4: Examples 13.1 to 13.3
+    box, cell = _live_cell(browser, "THRUST_13_2 =")
+    shown = cell.find_element(By.CSS_SELECTOR, ".cell_input").text
+    _click(browser, box.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
+    editor = cell.find_element(By.CSS_SELECTOR, "textarea.live-editor")
+    original = editor.get_attribute("value")
+    assert original.strip() == shown.strip()  # the book's code, as the page showed it
+    assert browser.switch_to.active_element == editor
+    assert not _runtime_requests(_requested_urls(browser)), "fetched before the first run"
+    editor.send_keys(Keys.TAB)  # Tab indents inside the editor...
+    assert editor.get_attribute("value").endswith("    ")
+    edited = editor.get_attribute("value").rstrip().replace(
+        "EXAMPLE_13_2.thrust", "2 * EXAMPLE_13_2.thrust") + "\nprint(ex2.summary())"
+    output = _run_cell(browser, box, cell, edited, keys=True)  # Ctrl+Enter runs
+    ex = EXAMPLE_13_2
+    flight = sounding_rocket(ex.m0, mf=ex.m0 / ex.mass_ratio,
+                             mdot=2 * ex.thrust / (ex.isp * G0), isp=ex.isp)
+    assert output.text.strip() == flight.summary().strip(), box.text
+    assert "earlier cell" in box.text  # the page's imports and Example 13.1's masses ran first
+    # the cell after it reads the edited flight, as in a notebook
+    box2, cell2 = _live_cell(browser, "print(ex2.summary())")
+    _click(browser, box2.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
+    assert flight.summary().strip() in _run_cell(browser, box2, cell2).text
+    # a figure: Fig. 13.3's cell, run as the book has it
+    box3, cell3 = _live_cell(browser, "fig_13_3 = gravity_turn_figure(")
+    _click(browser, box3.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
+    output3 = _run_cell(browser, box3, cell3)
+    image = output3.find_element(By.TAG_NAME, "img")
+    WebDriverWait(browser, 10).until(lambda d: d.execute_script(
+        "return arguments[0].complete && arguments[0].naturalWidth > 100;", image))
+    assert not cell3.find_element(By.CSS_SELECTOR, ".cell_output").is_displayed()
+    # an error is one line, and Reset brings the book's code and output back
+    assert "NameError (line 1)" in _run_cell(browser, box3, cell3, "not_defined").text
+    if AXE.exists():  # the editors, their buttons and outputs
+        browser.execute_script(AXE.read_text())
+        assert browser.execute_async_script(RUN_AXE) == []
+    _click(browser, cell.find_element(By.CSS_SELECTOR, ".live-reset"))
+    assert editor.get_attribute("value") == original
+    assert not cell.find_element(By.CSS_SELECTOR, ".live-cell-output").is_displayed()
+    _only_the_book(browser, server)

@@ -13,6 +13,12 @@
   of it in ``_static/live/THIRD-PARTY-NOTICES`` (``notices.py``).
 * Nothing of the runtime is requested before a click: pages only carry the small
   ``live.js`` and ``live.css``.
+* Below each code cell of a worked example on a chapter page (a section titled "Example
+  13.x" or "Worked example") it puts ``<div data-live-cell="i">``, i the cell's index in the
+  book's notebook: "Edit and run" makes the code editable in place and runs it in the
+  page's Python, after the earlier cells it needs (``cells.py``). The page carries the
+  program of its reader notebook (``<script id="live-program">``, no solution in the
+  student edition), so nothing is fetched before the first run.
 * On every notebook page it puts a ``data-live-notebook`` link that opens the page's
   reader notebook in JupyterLite (``lite.py``, built into ``_lite/``), where Run All
   works in the browser and ``rocketlib.exercises.check()`` answers.
@@ -28,10 +34,13 @@ sets it false) builds without them on purpose.
 from __future__ import annotations
 
 import importlib.util
+import json
+import re
 import shutil
 from pathlib import Path
 
 from docutils import nodes
+from reader_notebooks import reader_code
 from sphinx.util import logging
 
 from rocketlib.widgets import EXPLORERS
@@ -41,7 +50,12 @@ from . import lite, notices, runtime
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
 
-ASSETS = ("live.js", "live.css", "worker.js", "host.py")
+ASSETS = ("live.js", "live.css", "worker.js", "host.py", "cells.py")
+# The chapter pages, whose worked examples' code cells get "Edit and run"
+CHAPTER_PAGE = re.compile(r"^book/13_\d")
+WORKED_EXAMPLE = re.compile(r"\bExample 13\.\d|\bWorked example\b")
+# A cell the page hides or that only shows a widget is not a worked example's code
+NOT_SHOWN = {"remove-cell", "remove-input", "hide-input", "hide-cell", "remove-output"}
 
 
 def _init(app):
@@ -115,9 +129,49 @@ def _launcher(docname):
     )
 
 
+def _cell_button(index):
+    return (
+        f'<div class="live-cell" hidden data-live-cell="{index}">'
+        '<button type="button" class="live-cell-edit">Edit and run this code</button>'
+        '<p class="live-status" role="status" aria-live="polite"></p></div>'
+    )
+
+
+def _worked_example(node):
+    """Whether ``node`` sits in a section (at any depth) of a worked example."""
+    while node is not None:
+        if isinstance(node, nodes.section) and WORKED_EXAMPLE.search(node[0].astext()):
+            return True
+        node = node.parent
+    return False
+
+
+def _live_cells(app, doctree, docname):
+    """"Edit and run" under each worked example's code cell, and the page's program."""
+    cells = [c for c in doctree.findall(nodes.container)
+             if c.get("nb_element") == "cell_code"
+             and not NOT_SHOWN & set(c.get("cell_metadata", {}).get("tags", []))
+             and _worked_example(c)]
+    if not cells:
+        return
+    for cell in cells:
+        cell.parent.insert(cell.parent.index(cell) + 1,
+                           nodes.raw("", _cell_button(cell["cell_index"]), format="html"))
+    notebook = json.loads(Path(app.env.doc2path(docname)).read_text(encoding="utf-8"))
+    student = bool(getattr(app.config, "hide_solutions", False))
+    program = [{"index": i, "source": code} for i, code in reader_code(notebook, student=student)]
+    data = json.dumps(program).replace("</", "<\\/")  # no "</script>" inside the script
+    section = next(iter(doctree.findall(nodes.section)))
+    section.append(nodes.raw("", f'<script type="application/json" id="live-program">{data}'
+                                 "</script>", format="html"))
+    app.live_pages.add(docname)
+
+
 def _insert(app, doctree, docname):
     if not app.live_ok:
         return
+    if CHAPTER_PAGE.match(docname):
+        _live_cells(app, doctree, docname)
     if app.lite_ok and str(app.env.doc2path(docname)).endswith(".ipynb"):
         section = next(iter(doctree.findall(nodes.section)), None)
         if section is not None and isinstance(section[0], nodes.title):

@@ -1,13 +1,14 @@
 """The Python side of the live book: one Python per page, serving every live part on it.
 
 The worker (worker.js) runs this under Pyodide once per page. Each live part of the page
-is a client with an id of its own; today a client is a figure's explorer of
-:mod:`rocketlib.widgets` (the very model Jupyter shows), looked up in its registry by the
-figure's id. The page drives a client with plain values: ``open`` describes its controls
-(:meth:`rocketlib.widgets.Explorer.describe`) so that the page can draw them as HTML
-inputs, ``set`` hands the explorer a value as the reader gave it (the explorer checks it),
-and ``frame`` gives the pixels of its figure. No widget front end, no kernel and no second
-implementation of any explorer: only this table of clients.
+is a client with an id of its own: a figure's explorer of :mod:`rocketlib.widgets` (the
+very model Jupyter shows), looked up in its registry by the figure's id, or a worked
+example's code cell, which ``run`` runs in the page's one namespace (``cells.py``, loaded
+by the worker as ``live_cells``). The page drives an explorer with plain values: ``open``
+describes its controls (:meth:`rocketlib.widgets.Explorer.describe`) so that the page can
+draw them as HTML inputs, ``set`` hands the explorer a value as the reader gave it (the
+explorer checks it), and ``frame`` gives the pixels of its figure. No widget front end, no
+kernel and no second implementation of any explorer: only this table of clients.
 """
 
 from __future__ import annotations
@@ -23,6 +24,32 @@ class Host:
 
     def __init__(self):
         self.clients = {}
+        self.page = None  # the page's code cells (live_cells.Page), from the first run
+
+    def run(self, program_json, index, code):
+        """Run ``code`` as the page's cell ``index``, after the earlier cells it needs.
+
+        ``program_json`` is the page's program (``[{"index", "source"}]``); it is read on the
+        first run of the page. Returns the outputs as JSON (``{"kind": "text" | "error",
+        "text"}`` or ``{"kind": "image", "image": k}``), the PNG images (the k-th is
+        ``images[k]``), and the indices of the book's cells run first.
+        """
+        from live_cells import Page
+
+        if self.page is None:
+            import matplotlib
+
+            matplotlib.use("agg")  # pyplot, if a reader's code imports it: no screen in a worker
+            self.page = Page(json.loads(program_json))
+        output, ran = self.page.run(int(index), code)
+        items, images = [], []
+        for kind, value in output:
+            if kind == "image":
+                items.append({"kind": kind, "image": len(images)})
+                images.append(value)
+            else:
+                items.append({"kind": kind, "text": value})
+        return json.dumps({"outputs": items, "ran": ran}), images
 
     def open(self, client, figure_id, narrow):
         """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""

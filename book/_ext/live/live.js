@@ -5,7 +5,8 @@
 // every live figure of the page: the first click starts it, the next ones only open their
 // explorer in it. The explorer's controls are drawn here as plain HTML inputs from the
 // description Python gives; each move is sent back to Python, which checks the value,
-// re-simulates and redraws. While live, the figure sits with its controls in one box and,
+// re-simulates and redraws. The worked examples' code cells ([data-live-cell]) are edited
+// in place and run in the same Python (editCell below). While live, the figure sits with its controls in one box and,
 // on a wide screen, stays in view (sticky) while the controls scroll under it.
 "use strict";
 (() => {
@@ -313,7 +314,157 @@
     python().postMessage({ type: "open", id, figure: id, narrow: column < NARROW_PX });
   }
 
+  // --- the worked examples' code cells, edited and run in place ---------------------------
+  // The page's program (its reader notebook's code cells, by their index in the book's
+  // notebook) is in the page: nothing is fetched before the first run. A run goes to the
+  // page's one Python, which runs the earlier cells the code needs first (cells.py).
+  let program = null;
+  const pageProgram = () => program ||
+    (program = JSON.parse(document.getElementById("live-program").textContent));
+  const RUN_KEYS = "Ctrl+Enter (⌘+Enter on a Mac) runs. Tab indents; press Esc, then Tab, " +
+    "to leave the editor.";
+
+  function button(text, className) {
+    const b = document.createElement("button");
+    b.type = "button";
+    b.className = className;
+    b.textContent = text;
+    return b;
+  }
+
+  function editCell(box) {
+    const statusLine = box.querySelector(".live-status");
+    const say = (text) => { statusLine.textContent = text; };
+    if (servedAsFile) { say(NEEDS_SERVER); return; }
+    const index = Number(box.dataset.liveCell);
+    const id = `cell-${index}`;
+    const cell = box.previousElementSibling; // the book's cell: its code and its output
+    const code = cell.querySelector(".cell_input");
+    const bookOutput = cell.querySelector(".cell_output");
+    const original = pageProgram().find((c) => c.index === index).source;
+
+    const editor = document.createElement("textarea");
+    editor.className = "live-editor";
+    editor.id = `${id}-editor`;
+    editor.value = original;
+    editor.rows = Math.min(original.split("\n").length + 1, 30);
+    editor.spellcheck = false;
+    editor.setAttribute("autocapitalize", "off");
+    editor.setAttribute("autocomplete", "off");
+    const label = document.createElement("label");
+    label.htmlFor = editor.id;
+    label.className = "live-editor-label";
+    label.textContent = "The example's code: edit it, then run it.";
+    const keys = document.createElement("p");
+    keys.className = "live-editor-keys";
+    keys.id = `${id}-keys`;
+    keys.textContent = RUN_KEYS;
+    editor.setAttribute("aria-describedby", keys.id);
+    const run = button("Run", "live-run");
+    const reset = button("Reset to the book's code", "live-reset");
+    const stop = button("Stop Python", "live-stop");
+    stop.hidden = true;
+    const bar = document.createElement("div");
+    bar.className = "live-cell-bar";
+    bar.append(run, reset, stop);
+    const output = document.createElement("div");
+    output.className = "live-cell-output";
+    output.setAttribute("role", "region");
+    output.setAttribute("aria-label", "Output of your run");
+    output.hidden = true;
+    const editing = document.createElement("div");
+    editing.className = "live-cell-editing";
+    editing.append(label, editor, keys, bar);
+    code.hidden = true;
+    code.before(editing);
+    (bookOutput || code).after(output); // where the book's output is, which it stands in for
+    box.querySelector(".live-cell-edit").hidden = true;
+    editor.focus();
+
+    let urls = [];
+    const showOutput = (items, images) => {
+      urls.forEach((url) => URL.revokeObjectURL(url));
+      urls = [];
+      output.replaceChildren(...items.map((item) => {
+        if (item.kind === "image") {
+          const img = document.createElement("img");
+          const url = URL.createObjectURL(images[item.image]);
+          urls.push(url);
+          img.addEventListener("load", () => { // never below the book's legible size
+            img.style.minWidth = `${Math.ceil(img.naturalWidth * LEGIBLE)}px`;
+          }, { once: true });
+          img.src = url;
+          img.alt = "The figure drawn by your run of the code above";
+          return img;
+        }
+        const pre = document.createElement("pre");
+        pre.textContent = item.text;
+        if (item.kind === "error") {
+          pre.className = "live-cell-error";
+          pre.setAttribute("role", "alert");
+        }
+        return pre;
+      }));
+      if (!items.length) output.replaceChildren(Object.assign(document.createElement("p"),
+        { textContent: "The code ran and showed nothing." }));
+      output.hidden = false;
+      if (bookOutput) bookOutput.hidden = true; // below the code is what it gives
+    };
+    const done = () => { run.disabled = false; stop.hidden = true; };
+    clients.set(id, {
+      progress: ({ step, steps, text }) => say(step >= steps - 1 ? "Running…"
+        : `Step ${Math.floor(step) + 1} of ${steps}: ${text}…`),
+      ran: ({ outputs, images, ran, ms }) => {
+        done();
+        showOutput(outputs, images);
+        box.dataset.liveRanMs = String(Math.round(ms));
+        const first = ran.length ? ` after ${ran.length} earlier cell(s) of the page it needs` : "";
+        say(`Ran in your browser${first} (${(ms / 1000).toFixed(1)} s).`);
+      },
+      error: ({ text }) => { done(); say(`Python stopped: ${text}`); },
+    });
+    const start = () => {
+      if (run.disabled) return;
+      run.disabled = true;
+      stop.hidden = false;
+      say(worker ? "Running…" : "Starting Python in your browser…");
+      python().postMessage({ type: "run", id, program: JSON.stringify(pageProgram()), index,
+        code: editor.value });
+    };
+    run.addEventListener("click", start);
+    reset.addEventListener("click", () => {
+      editor.value = original;
+      output.hidden = true;
+      output.replaceChildren();
+      if (bookOutput) bookOutput.hidden = false;
+      say("The book's code is back; run it to see its output here again.");
+      editor.focus();
+    });
+    stop.addEventListener("click", () => {
+      stopPython();
+      clients.forEach((client) => client.error({ text: "stopped on request; Run starts it again." }));
+    });
+    let escaped = false; // Esc, then Tab: the keyboard leaves the editor
+    editor.addEventListener("keydown", (event) => {
+      if (event.key === "Enter" && (event.ctrlKey || event.metaKey)) {
+        event.preventDefault();
+        start();
+      } else if (event.key === "Escape") {
+        escaped = true;
+      } else if (event.key === "Tab" && !escaped && !event.shiftKey) {
+        event.preventDefault();
+        editor.setRangeText("    ", editor.selectionStart, editor.selectionEnd, "end");
+      } else if (event.key !== "Shift") {
+        escaped = false;
+      }
+    });
+  }
+
   const ready = () => {
+    document.querySelectorAll("[data-live-cell]").forEach((box) => {
+      box.hidden = false;
+      box.querySelector(".live-cell-edit").addEventListener("click", () => editCell(box), { once: true });
+    });
     document.querySelectorAll("[data-live-figure]").forEach((button) => {
       button.hidden = false;
       button.addEventListener("click", () => start(button));

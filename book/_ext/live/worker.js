@@ -1,14 +1,15 @@
 // The live book's Python, in one Web Worker per page: it serves every live part of the page,
-// each a client with an id of its own (today the figures' explorers). It loads Pyodide and
+// each a client with an id of its own: a figure's explorer, or a worked example's code cell. It loads Pyodide and
 // the packages the live figures need from the book's own origin (never from anywhere
 // else), keeping every file it fetches in the browser's Cache Storage, so that a reload or
 // the next page starts from there; a cached file is checked against the sha256 the official
 // lock gives it before it is used.
 //   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
-//                   | {type: "close", id}
+//                   | {type: "close", id} | {type: "run", id, program, index, code}
 //   worker -> page: {type: "progress", step, steps, text}   (the start, for every client)
 //                   | {type: "ready", id, controls, state, frame, timing}
 //                   | {type: "frame", id, state, frame, timing} | {type: "error", id, text}
+//                   | {type: "ran", id, outputs, images, ran, ms}   (a code cell's run)
 // A frame is {width, height, png: Blob, render, encode}: the figure drawn by Python and
 // encoded here as PNG (the browser's own encoder), with the milliseconds of each; timing
 // adds the update's (Python) and the worker's whole time for the move.
@@ -19,6 +20,7 @@ const CACHE_PREFIX = "rocketlib-live-";
 let started = null; // the start, a promise of the host, shared by every client
 let pyodide = null;
 let host = null;
+let closure = null; // loads the rest of the closure: for a code cell that imports beyond it
 const networkFetch = self.fetch.bind(self);
 let cache = null;
 
@@ -89,6 +91,7 @@ async function start() {
     bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
     fontlist: manifest.fontcache && text(manifest.fontcache),
     host: text("host.py"),
+    cells: text("cells.py"),
   };
   await script("pyodide/pyodide.js");
   await script("pyodide/pyodide.asm.js");
@@ -130,10 +133,15 @@ with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_l
     f.write(fontlist)
 del fontlist`);
   }
-  const source = await later.host;
-  const module = pyodide.runPython(
-    `import types\nm = types.ModuleType("live_host")\nexec(${JSON.stringify(source)}, m.__dict__)\nm`);
-  host = module.Host();
+  // live_cells first: host.py imports it when a code cell runs
+  pyodide.globals.set("sources", pyodide.toPy({ live_cells: await later.cells, live_host: await later.host }));
+  host = pyodide.runPython(`import sys, types
+for name, source in sources.items():
+    module = sys.modules[name] = types.ModuleType(name)
+    exec(source, module.__dict__)
+del sources
+sys.modules["live_host"].Host()`);
+  closure = () => pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
   const t3 = performance.now();
   progress(3, steps, "Drawing the figure");
   return { runtime: t1 - t0, packages: t2 - t1, imports: t3 - t2 };
@@ -174,12 +182,36 @@ async function set({ id, values }) {
     timing: { update: ms, render: drawn.render, encode: drawn.encode, worker: performance.now() - t } });
 }
 
+function runOnce(program, index, code) {
+  const result = host.run(program, index, code);
+  const [text, images] = result.toJs();
+  result.destroy();
+  return { ...JSON.parse(text), images };
+}
+
+async function run({ id, program, index, code }) {
+  if (started === null) started = start();
+  await started;
+  const t = performance.now();
+  let result = runOnce(program, index, code);
+  const missing = result.outputs.some((o) => o.kind === "error" && /ModuleNotFoundError/.test(o.text));
+  if (missing && closure) { // a package the figures do not load (pyplot needs contourpy...)
+    await closure();
+    closure = null;
+    result = runOnce(program, index, code);
+  }
+  self.postMessage({ type: "ran", id, outputs: result.outputs, ran: result.ran,
+    ms: performance.now() - t,
+    images: result.images.map((bytes) => new Blob([bytes], { type: "image/png" })) });
+}
+
 let queue = Promise.resolve(); // one message at a time, in order
 self.onmessage = ({ data }) => {
   queue = queue.then(async () => {
     try {
       if (data.type === "open") await open(data);
       else if (data.type === "set") await set(data);
+      else if (data.type === "run") await run(data);
       else if (data.type === "close" && host) host.close(data.id);
     } catch (error) {
       self.postMessage({ type: "error", id: data.id, text: String((error && error.message) || error) });
