@@ -50,6 +50,14 @@ def test_the_page_runs_its_reader_notebooks_code(edition, notebook):
         assert shown.strip() == sources[int(box["data-live-cell"])].strip()
 
 
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_each_edition_ships_the_code_that_runs_the_cells(edition):
+    live = EDITIONS[edition][0] / "_static" / "live"
+    source = ROOT / "book" / "_ext" / "live"
+    for name in ("cells.py", "host.py", "worker.js", "live.js"):
+        assert (live / name).read_bytes() == (source / name).read_bytes(), name
+
+
 def test_example_13_2s_cells_can_be_edited_and_run():
     soup, program = _page("student", "13_4_rocket_performance.ipynb")
     runnable = {int(box["data-live-cell"]) for box in soup.select("[data-live-cell]")}
