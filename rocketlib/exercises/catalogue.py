@@ -45,6 +45,7 @@ from rocketlib.lagrange import extrema_on_circle
 from rocketlib.orbits import launch_delta_v
 from rocketlib.performance import (
     burn_time,
+    delta_v,
     propellant_fraction,
     round_trip_vehicle,
     staged_sounding_rocket,
@@ -57,7 +58,12 @@ from rocketlib.staging import (
     payload_ratio,
     restricted_staging,
 )
-from rocketlib.thrust import effective_exhaust_velocity, specific_impulse, thrust
+from rocketlib.thrust import (
+    effective_exhaust_velocity,
+    exhaust_velocity,
+    specific_impulse,
+    thrust,
+)
 from rocketlib.trajectory import (
     flight_path_angle_rate,
     gravity,
@@ -684,6 +690,36 @@ def _e13_5_5(*, isp, structural_ratio):
 
 # ---------------------------------------------------------------------------------------------
 # Section 13.6
+
+@exercise(
+    "E13.5.6",
+    section="13.5",
+    difficulty="warm-up",
+    kind="find the error",
+    title="Find the error: far from every planet, no exhaust speed?",
+    question=(
+        "A probe coasting far from every planet fires an engine of Isp = {isp} s until its "
+        "mass has fallen by a factor of {mass_ratio}. A classmate reasons: \"c = Isp g, and out "
+        "here g is next to zero, so the gas leaves the nozzle slowly and the burn hardly "
+        "changes the probe's speed.\" Say what is wrong with that, then find (a) the exhaust "
+        "velocity and (b) the speed the burn gives the probe (Eq. 13.28)."
+    ),
+    parts=(
+        Part("exhaust_velocity", "exhaust velocity", "m/s", rel_tol=0.005,
+             kind="exhaust velocity"),
+        Part("delta_v", "speed the burn gives", "m/s", rel_tol=0.005),
+    ),
+    parameters=(
+        Parameter("isp", default=320, low=220, high=460, unit="s", decimals=0),
+        Parameter("mass_ratio", default=3.0, low=1.5, high=6.0, unit="", decimals=1),
+    ),
+    answer_range={"exhaust_velocity": (2.1e3, 4.6e3), "delta_v": (8e2, 8.2e3)},
+)
+def _e13_5_6(*, isp, mass_ratio):
+    # g0 is a fixed unit conversion (Eq. 13.21), not the local gravity
+    return {"exhaust_velocity": exhaust_velocity(isp),
+            "delta_v": delta_v(isp, m0=mass_ratio, mf=1.0)}
+
 # ---------------------------------------------------------------------------------------------
 
 @exercise(

@@ -183,6 +183,9 @@ def _independent(exercise_id):
         return {"n_stages": n, "speed_limit": 400 * G0 * 0.9 * math.log(50)}
     if exercise_id == "E13.5.5":
         return {"payload_fraction": math.exp(-9e3 / (330 * G0 * 0.9))}
+    if exercise_id == "E13.5.6":
+        # g0 converts Isp to c wherever the engine fires (Eq. 13.21); Eq. (13.28): c ln n
+        return {"exhaust_velocity": 320 * G0, "delta_v": 320 * G0 * math.log(3.0)}
     if exercise_id == "E13.6.1":
         r = _optimal_two_stage((300, 450), (0.10, 0.15), 9e3, 5000)
         return {"total_mass": r["total_mass"], "n1": r["n1"]}
@@ -555,6 +558,12 @@ def test_specific_impulse_given_as_exhaust_velocity_gets_a_hint():
     # a burn time (also in s) never gets that hint
     burn = independent("E13.3.2")["burn_time"]
     assert "Isp" not in str(check("E13.3.2", {"burn_time": burn * G0}))
+
+
+def test_the_error_found_in_e13_5_6_is_not_accepted():
+    """The classmate's c = Isp g with the local g near zero gives next to no exhaust speed."""
+    result = check("E13.5.6", {"exhaust_velocity": 320 * 1e-4, "delta_v": 320 * 1e-4})
+    assert not result.correct
 
 
 def test_parts_declare_known_si_units_checked_at_registration():
