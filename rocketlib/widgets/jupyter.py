@@ -2,7 +2,9 @@
 
 Part of :mod:`rocketlib.widgets`; imported when a notebook makes an explorer (the live book
 never imports it). Every control is a standard ipywidget whose ``description`` is its
-accessible name: Tab reaches it and the arrow keys move it, in any Jupyter front end. A move
+accessible name, and Tab reaches it. JupyterLab (and JupyterLite) keeps the arrow keys for
+moving between cells, so the view says how else to set a slider: click the number beside it
+and type a value (ipywidgets' readout takes typed text), then Enter. A move
 hands the new value to the explorer, which checks it and redraws; the view then shows the
 explorer's values (a control that moves with another follows it), its readout (with a short
 message where a value was refused: the last good one is kept) and the PNG of its figure.
@@ -20,6 +22,8 @@ from rocketlib.figures import DPI
 # A control is one row as wide as the figure (the rows stretch): a label column wide enough
 # for the longest description, then the slider's track (some 400 px) and its readout.
 _STYLE = {"description_width": "210px"}
+HINT = ("Drag a slider, or click the number beside it, type a value and press Enter "
+        "(in JupyterLab the arrow keys move between cells).")
 _LAYOUT = {"width": "auto"}
 
 
@@ -91,7 +95,8 @@ class ExplorerView(widgets.VBox):
         self.readout = widgets.HTML(layout=widgets.Layout(max_width=f"{width}px"))
         rows = widgets.VBox(list(self.controls.values()),
                             layout=widgets.Layout(max_width=f"{width}px"))
-        super().__init__([rows, self.readout, self.image])
+        hint = widgets.HTML(f"<small>{_text(HINT)}</small>")
+        super().__init__([rows, hint, self.readout, self.image])
         self._syncing = False
         for name, widget in self.controls.items():
             widget.observe(lambda change, name=name: self._moved(name, change["new"]),

@@ -506,6 +506,12 @@ def test_run_all_in_jupyterlite(browser, server, name):
     _record(f"jupyterlite_run_all_s {name}", round(elapsed, 1))
 
 
+ACTIVE_CELL = """
+return [...document.querySelectorAll('.jp-Notebook .jp-Cell')]
+  .findIndex((cell) => cell.classList.contains('jp-mod-active'));
+"""
+
+
 @needs_lite
 def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
     """Fig. 13.4's explorer in the 13.5 notebook: a slider step gives a new image."""
@@ -541,6 +547,20 @@ def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
         lambda d: image.get_attribute("src") != before)
     assert slider.get_attribute("aria-valuenow") != value
     _record("jupyterlite_slider_to_new_image_s", round(time.perf_counter() - moved, 2))
+    # the keyboard: JupyterLab keeps the arrow keys for moving between cells, so the number
+    # beside each slider takes a typed value (Enter), and the cell stays the active one
+    active = browser.execute_script(ACTIVE_CELL)
+    readout = slider.find_element(By.XPATH, "./ancestor::div[contains(@class,'widget-slider')]"
+                                  "//*[contains(@class,'widget-readout')]")
+    before = image.get_attribute("src")
+    low = float(slider.get_attribute("aria-valuemin"))
+    typed = f"{(low + float(slider.get_attribute('aria-valuenow'))) / 2:g}"
+    ActionChains(browser).click(readout).key_down(Keys.CONTROL).send_keys("a") \
+        .key_up(Keys.CONTROL).send_keys(typed, Keys.ENTER).perform()
+    WebDriverWait(browser, 60, poll_frequency=0.1).until(
+        lambda d: image.get_attribute("src") != before)
+    assert float(slider.get_attribute("aria-valuenow")) == pytest.approx(float(typed), rel=0.02)
+    assert browser.execute_script(ACTIVE_CELL) == active
     _check_only_the_books_origin(browser, server)
 
 

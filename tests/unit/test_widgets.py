@@ -37,6 +37,7 @@ from rocketlib.widgets import (
     EXPLORERS,
     KINDS,
     gravity_turn_explorer,
+    jupyter,
     payload_ratio_explorer,
     stage_count_explorer,
 )
@@ -454,6 +455,12 @@ def test_jupyter_controls_are_standard_widgets_with_accessible_names(case):
     descriptions = [w.description for w in view.controls.values()]
     assert len(set(descriptions)) == len(descriptions)
     assert png(view).startswith(b"\x89PNG")
+    # JupyterLab keeps the arrow keys for its cells: the view says how to type a value
+    sliders = [w for w in view.controls.values()
+               if isinstance(w, widgets.FloatSlider | widgets.IntSlider | widgets.FloatLogSlider)]
+    hints = [w for w in view.children if isinstance(w, widgets.HTML) and w is not view.readout]
+    assert all(w.readout for w in sliders)  # the number beside the slider, which takes text
+    assert [h.value for h in hints] == [f"<small>{jupyter.HINT}</small>"] and "type" in jupyter.HINT
 
 
 def test_slider_descriptions_carry_units():
