@@ -696,7 +696,7 @@ def _e13_5_5(*, isp, structural_ratio):
     section="13.5",
     difficulty="warm-up",
     kind="find the error",
-    title="Find the error: far from every planet, no exhaust speed?",
+    title="Far from every planet, no exhaust speed?",
     question=(
         "A probe coasting far from every planet fires an engine of Isp = {isp} s until its "
         "mass has fallen by a factor of {mass_ratio}. A classmate reasons: \"c = Isp g, and out "
