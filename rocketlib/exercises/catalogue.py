@@ -454,6 +454,30 @@ def _e13_4_5():
     return {"payload_gain": payload(KOUROU.latitude_deg) - payload(PROBLEM_13_2.latitude_deg)}
 
 
+
+@exercise(
+    "E13.4.6",
+    section="13.4",
+    difficulty="standard",
+    kind="estimate",
+    title="The gravity loss of a gravity turn, on the back of an envelope",
+    question=(
+        "Estimate the gravity loss of Example 13.3's gravity turn, the integral of "
+        "g sin(gamma) in Eq. (13.27), without integrating the flight. Take g = g0 throughout "
+        "and let sin(gamma) fall steadily, linearly in time, from 1 at liftoff to its "
+        "burnout value; take the burn time and the burnout flight-path angle from Example "
+        "13.3. An estimate within 10 % of the simulated flight's own loss is accepted."
+    ),
+    parts=(Part("gravity_loss", "gravity loss", "m/s", rel_tol=0.10),),
+)
+def _e13_4_6():
+    # graded against the flight itself: the estimate is the student's, the truth is this
+    turn = simulate_gravity_turn(**_EXAMPLE_13_3,
+                                 pitchover_altitude=EXAMPLE_13_3.pitchover_altitude,
+                                 pitchover_angle_deg=EXAMPLE_13_3.pitchover_angle_deg)
+    return {"gravity_loss": turn.gravity_loss}
+
+
 # ---------------------------------------------------------------------------------------------
 # Section 13.5
 # ---------------------------------------------------------------------------------------------

@@ -183,6 +183,8 @@ def _independent(exercise_id):
         return {"n_stages": n, "speed_limit": 400 * G0 * 0.9 * math.log(50)}
     if exercise_id == "E13.5.5":
         return {"payload_fraction": math.exp(-9e3 / (330 * G0 * 0.9))}
+    if exercise_id == "E13.4.6":
+        return {"gravity_loss": 1.410e3}  # the flight's own loss, as the chapter prints it
     if exercise_id == "E13.5.6":
         # g0 converts Isp to c wherever the engine fires (Eq. 13.21); Eq. (13.28): c ln n
         return {"exhaust_velocity": 320 * G0, "delta_v": 320 * G0 * math.log(3.0)}
@@ -558,6 +560,14 @@ def test_specific_impulse_given_as_exhaust_velocity_gets_a_hint():
     # a burn time (also in s) never gets that hint
     burn = independent("E13.3.2")["burn_time"]
     assert "Isp" not in str(check("E13.3.2", {"burn_time": burn * G0}))
+
+
+def test_e13_4_6_takes_the_trapezoid_and_refuses_the_bound():
+    """g0 t_bo (1 + sin gamma_bo) / 2 from the chapter's printed Example 13.3 is an estimate
+    within 10 %; g0 t_bo, the loss of a vertical climb, is not."""
+    t_bo, gamma_bo = 238.776, math.radians(9.154)  # printed with Example 13.3
+    assert check("E13.4.6", G0 * t_bo * (1 + math.sin(gamma_bo)) / 2).correct
+    assert not check("E13.4.6", G0 * t_bo).correct
 
 
 def test_the_error_found_in_e13_5_6_is_not_accepted():
