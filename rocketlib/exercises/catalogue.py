@@ -478,6 +478,35 @@ def _e13_4_6():
     return {"gravity_loss": turn.gravity_loss}
 
 
+
+@exercise(
+    "E13.4.7",
+    section="13.4",
+    difficulty="challenge",
+    kind="programming",
+    title="Your own integrator: Runge-Kutta for the gravity turn",
+    question=(
+        "Write a classical fourth-order Runge-Kutta step, rk4_step(f, t, y, dt), and fly "
+        "Example 13.3's gravity turn with it at a fixed step of at most 1 s: straight up "
+        "(gamma = 90 deg, d gamma/dt = 0) until the pitchover time that simulate_gravity_turn "
+        "reports, then gamma = gamma_0 and Eqs. (13.6)-(13.8) until burnout, with g from "
+        "Eq. (1.36) and the drag of the exponential atmosphere. Find (a) the burnout altitude "
+        "and (b) the burnout speed. Within 0.1 % of simulate_gravity_turn's, your integrator "
+        "works; the page's scaffold runs as it stands, with Euler's method, which is not "
+        "good enough."
+    ),
+    parts=(
+        Part("burnout_altitude", "burnout altitude", "m", rel_tol=0.001),
+        Part("burnout_speed", "burnout speed", "m/s", rel_tol=0.001),
+    ),
+)
+def _e13_4_7():
+    turn = simulate_gravity_turn(**_EXAMPLE_13_3,
+                                 pitchover_altitude=EXAMPLE_13_3.pitchover_altitude,
+                                 pitchover_angle_deg=EXAMPLE_13_3.pitchover_angle_deg)
+    return {"burnout_altitude": turn.burnout_altitude, "burnout_speed": turn.burnout_speed}
+
+
 # ---------------------------------------------------------------------------------------------
 # Section 13.5
 # ---------------------------------------------------------------------------------------------

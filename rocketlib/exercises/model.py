@@ -54,13 +54,15 @@ A warm-up applies one equation once; a standard exercise chains a few steps or r
 back; a challenge needs a simulation aimed at a target, a search, or a design choice.
 """
 
-KINDS = ("calculation", "figure reading", "design", "derivation", "find the error", "estimate")
+KINDS = ("calculation", "figure reading", "design", "derivation", "find the error", "estimate",
+         "programming")
 """What an exercise asks a student to do: compute a number, read one off a live figure,
 choose a design (the lightest vehicle, the best split) that meets a requirement, derive
 a result from the chapter's equations (and then check it with a number), find what is
 wrong in a piece of reasoning and put it right (the number then checks the repair), or
 estimate a number without the full calculation (judged against the full one, within a
-tolerance an estimate can meet)."""
+tolerance an estimate can meet), or write a program (an integrator) whose numbers are then
+checked against the library's."""
 
 PART_KINDS = ("", "specific impulse", "exhaust velocity")
 """What :attr:`Part.kind` may say; the two named kinds get the Isp <-> c = Isp g0 hint."""

@@ -185,6 +185,8 @@ def _independent(exercise_id):
         return {"payload_fraction": math.exp(-9e3 / (330 * G0 * 0.9))}
     if exercise_id == "E13.4.6":
         return {"gravity_loss": 1.410e3}  # the flight's own loss, as the chapter prints it
+    if exercise_id == "E13.4.7":
+        return _hand_integrated_turn(_rk4)
     if exercise_id == "E13.5.6":
         # g0 converts Isp to c wherever the engine fires (Eq. 13.21); Eq. (13.28): c ln n
         return {"exhaust_velocity": 320 * G0, "delta_v": 320 * G0 * math.log(3.0)}
@@ -568,6 +570,61 @@ def test_e13_4_6_takes_the_trapezoid_and_refuses_the_bound():
     t_bo, gamma_bo = 238.776, math.radians(9.154)  # printed with Example 13.3
     assert check("E13.4.6", G0 * t_bo * (1 + math.sin(gamma_bo)) / 2).correct
     assert not check("E13.4.6", G0 * t_bo).correct
+
+
+def _rk4(f, t, y, dt):
+    k1 = f(t, y)
+    k2 = f(t + dt / 2, y + dt / 2 * k1)
+    k3 = f(t + dt / 2, y + dt / 2 * k2)
+    k4 = f(t + dt, y + dt * k3)
+    return y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def _euler(f, t, y, dt):
+    return y + dt * f(t, y)
+
+
+def _hand_integrated_turn(method, dt=1.0):
+    """Example 13.3 flown by ``method`` at a fixed step: Eqs. (13.6)-(13.8) written out here
+    (g of Eq. 1.36, rho0 exp(-h/h0)), straight up to the library's pitchover time."""
+    from rocketlib import G0 as g0
+    from rocketlib import R_EARTH, RHO0, SCALE_HEIGHT, simulate_gravity_turn
+
+    v = EXAMPLE_13_3
+    mdot = v["thrust"] / (v["isp"] * g0)
+    t_bo = v["m0"] * (1 - 1 / v["mass_ratio"]) / mdot
+    k = RHO0 * math.pi * v["diameter"] ** 2 / 8 * v["drag_coefficient"]
+
+    def rates(turning):
+        def f(t, y):
+            speed, gamma, _, h = y
+            m = v["m0"] - mdot * t
+            a = v["thrust"] / m - k * math.exp(-h / SCALE_HEIGHT) * speed**2 / m
+            g, r = g0 / (1 + h / R_EARTH) ** 2, R_EARTH + h
+            if not turning:
+                return np.array([a - g, 0.0, 0.0, speed])
+            return np.array([a - g * math.sin(gamma),
+                             -(g - speed**2 / r) * math.cos(gamma) / speed,
+                             R_EARTH / r * speed * math.cos(gamma), speed * math.sin(gamma)])
+        return f
+
+    pitchover = simulate_gravity_turn(
+        **v, pitchover_altitude=examples.EXAMPLE_13_3.pitchover_altitude,
+        pitchover_angle_deg=examples.EXAMPLE_13_3.pitchover_angle_deg).pitchover_time
+    y, t = np.array([0.0, math.pi / 2, 0.0, 0.0]), 0.0
+    for turning, t_end in ((False, pitchover), (True, t_bo)):
+        n = math.ceil((t_end - t) / dt)
+        step = (t_end - t) / n
+        for i in range(n):
+            y = method(rates(turning), t + i * step, y, step)
+        t = t_end
+        y[1] = math.radians(examples.EXAMPLE_13_3.pitchover_angle_deg)
+    return {"burnout_altitude": y[3], "burnout_speed": y[0]}
+
+
+def test_e13_4_7_accepts_runge_kutta_and_refuses_euler():
+    assert check("E13.4.7", _hand_integrated_turn(_rk4)).correct
+    assert not check("E13.4.7", _hand_integrated_turn(_euler, dt=0.1)).correct
 
 
 def test_the_error_found_in_e13_5_6_is_not_accepted():
