@@ -27,6 +27,7 @@ from rocketlib.ascent import fly_to_orbit
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
     EXAMPLE_13_3,
+    EXAMPLE_13_5,
     EXAMPLE_13_7,
     KOUROU,
     PROBLEM_13_1,
@@ -801,6 +802,36 @@ def _p13_5():
     maxima = sorted(e.value for e in found if e.kind == "maximum")
     minimum = min(e.value for e in found if e.kind == "minimum")
     return {"z_max": maxima[-1], "z_local_max": maxima[0], "z_min": minimum}
+
+
+@exercise(
+    "E13.5.7",
+    section="13.5",
+    difficulty="challenge",
+    kind="derivation",
+    title="How fast the speed of many stages approaches its limit",
+    question=(
+        "(i) Carry the expansions behind Eq. (13.61) one order further, writing "
+        "pi_PL^(1/N) = exp(ln(pi_PL)/N), to show that N similar stages fall short of the "
+        "limit by about v_bo)_inf - v_bo)_N = Isp g0 eps (1 - eps) (ln pi_PL)^2 / (2N). "
+        f"(ii) For Example 13.5's stages (Isp = {EXAMPLE_13_5.isp:.0f} s, "
+        f"eps = {EXAMPLE_13_5.structural_ratio}, pi_PL = {EXAMPLE_13_5.payload_fraction}) and "
+        "N = 10, find (a) that estimate of the shortfall and (b) the shortfall itself, from "
+        "Eqs. (13.59) and (13.61)."
+    ),
+    parts=(
+        Part("shortfall_estimate", "shortfall by the 1/N formula", "m/s", rel_tol=0.005),
+        Part("shortfall", "shortfall from Eqs. (13.59) and (13.61)", "m/s", rel_tol=0.005),
+    ),
+)
+def _e13_5_7():
+    e, n = EXAMPLE_13_5, 10
+    c, log_pi = e.isp * G0, math.log(e.payload_fraction)
+    limit = burnout_velocity_limit(**e.limit_inputs())
+    speed = restricted_staging(n, payload_mass=1.0, **e.limit_inputs()).burnout_velocity
+    return {"shortfall_estimate": c * e.structural_ratio * (1 - e.structural_ratio)
+            * log_pi**2 / (2 * n),
+            "shortfall": limit - speed}
 
 
 @exercise(

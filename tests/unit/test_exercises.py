@@ -190,6 +190,13 @@ def _independent(exercise_id):
     if exercise_id == "E13.5.6":
         # g0 converts Isp to c wherever the engine fires (Eq. 13.21); Eq. (13.28): c ln n
         return {"exhaust_velocity": 320 * G0, "delta_v": 320 * G0 * math.log(3.0)}
+    if exercise_id == "E13.5.7":
+        # pi^(1/N) = e^(a/N), a = ln pi: 1/d = 1 - (1-eps) a/N - (1-eps) eps a^2/(2N^2) + ...,
+        # so N c ln(1/d) = -(1-eps) c a - eps (1-eps) c a^2 / (2N) + O(1/N^2); Example 13.5's
+        # data, N = 10, the shortfall itself from Eqs. (13.59) and (13.61) by hand
+        c, a, eps, n = 350 * G0, math.log(0.05), 0.15, 10
+        exact = -(1 - eps) * c * a - n * c * math.log(1 / (0.05 ** (1 / n) * (1 - eps) + eps))
+        return {"shortfall_estimate": eps * (1 - eps) * c * a * a / (2 * n), "shortfall": exact}
     if exercise_id == "E13.6.1":
         r = _optimal_two_stage((300, 450), (0.10, 0.15), 9e3, 5000)
         return {"total_mass": r["total_mass"], "n1": r["n1"]}
