@@ -487,7 +487,7 @@ def _e13_4_6():
     kind="programming",
     title="Your own integrator: Runge-Kutta for the gravity turn",
     question=(
-        "Write a classical fourth-order Runge-Kutta step, rk4_step(f, t, y, dt), and fly "
+        "Write a classical fourth-order Runge-Kutta step, step(f, t, y, dt), and fly "
         "Example 13.3's gravity turn with it at a fixed step of at most 1 s: straight up "
         "(gamma = 90 deg, d gamma/dt = 0) until the pitchover time that simulate_gravity_turn "
         "reports, then gamma = gamma_0 and Eqs. (13.6)-(13.8) until burnout, with g from "
