@@ -456,6 +456,13 @@ def _e13_4_5():
 
 
 
+def _example_13_3_flight():
+    """Example 13.3's gravity turn as the chapter flies it, with the chapter's pitchover."""
+    return simulate_gravity_turn(**_EXAMPLE_13_3,
+                                 pitchover_altitude=EXAMPLE_13_3.pitchover_altitude,
+                                 pitchover_angle_deg=EXAMPLE_13_3.pitchover_angle_deg)
+
+
 @exercise(
     "E13.4.6",
     section="13.4",
@@ -473,10 +480,7 @@ def _e13_4_5():
 )
 def _e13_4_6():
     # graded against the flight itself: the estimate is the student's, the truth is this
-    turn = simulate_gravity_turn(**_EXAMPLE_13_3,
-                                 pitchover_altitude=EXAMPLE_13_3.pitchover_altitude,
-                                 pitchover_angle_deg=EXAMPLE_13_3.pitchover_angle_deg)
-    return {"gravity_loss": turn.gravity_loss}
+    return {"gravity_loss": _example_13_3_flight().gravity_loss}
 
 
 
@@ -502,9 +506,7 @@ def _e13_4_6():
     ),
 )
 def _e13_4_7():
-    turn = simulate_gravity_turn(**_EXAMPLE_13_3,
-                                 pitchover_altitude=EXAMPLE_13_3.pitchover_altitude,
-                                 pitchover_angle_deg=EXAMPLE_13_3.pitchover_angle_deg)
+    turn = _example_13_3_flight()
     return {"burnout_altitude": turn.burnout_altitude, "burnout_speed": turn.burnout_speed}
 
 
