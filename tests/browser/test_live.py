@@ -715,7 +715,8 @@ def _run_cell(browser, box, cell, code=None, keys=False):
 @needs_all
 def test_example_13_2_edited_and_run_in_place(browser, server):
     """Edit Example 13.2's thrust in its cell, run, and see the new flight; then a figure."""
-    browser.get_log("performance")
+    browser.get_log("performance")  # only this test's requests and console are checked below
+    browser.get_log("browser")
     PrefixHandler.requests.clear()
     browser.get(server + PAGES["13.3"])  # Section 13.4: Examples 13.1 to 13.3
     box, cell = _live_cell(browser, "THRUST_13_2 =")
