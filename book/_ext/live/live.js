@@ -5,9 +5,10 @@
 // every live figure of the page: the first click starts it, the next ones only open their
 // explorer in it. The explorer's controls are drawn here as plain HTML inputs from the
 // description Python gives; each move is sent back to Python, which checks the value,
-// re-simulates and redraws. The worked examples' code cells ([data-live-cell]) are edited
-// in place and run in the same Python (editCell below). While live, the figure sits with its controls in one box and,
-// on a wide screen, stays in view (sticky) while the controls scroll under it.
+// re-simulates and redraws. While live, the figure sits with its controls in one box and,
+// on a wide screen, stays in view (sticky) while the controls scroll under it. The worked
+// examples' code cells ([data-live-cell]) are edited in place and run in the same Python
+// (editCell below).
 "use strict";
 (() => {
   const script = document.currentScript;
@@ -382,9 +383,13 @@
     editor.focus();
 
     let urls = [];
-    const showOutput = (items, images) => {
+    const clearOutput = () => {
       urls.forEach((url) => URL.revokeObjectURL(url));
       urls = [];
+      output.replaceChildren();
+    };
+    const showOutput = (items, images) => {
+      clearOutput();
       output.replaceChildren(...items.map((item) => {
         if (item.kind === "image") {
           const img = document.createElement("img");
@@ -411,11 +416,13 @@
       if (bookOutput) bookOutput.hidden = true; // below the code is what it gives
     };
     const done = () => { run.disabled = false; stop.hidden = true; };
+    let changedPython = false; // whether a run of this cell has set names in Python
     clients.set(id, {
       progress: ({ step, steps, text }) => say(step >= steps - 1 ? "Running…"
         : `Step ${Math.floor(step) + 1} of ${steps}: ${text}…`),
       ran: ({ outputs, images, ran, ms }) => {
         done();
+        changedPython = true;
         showOutput(outputs, images);
         box.dataset.liveRanMs = String(Math.round(ms));
         const first = ran.length ? ` after ${ran.length} earlier cell(s) of the page it needs` : "";
@@ -435,9 +442,11 @@
     reset.addEventListener("click", () => {
       editor.value = original;
       output.hidden = true;
-      output.replaceChildren();
+      clearOutput();
       if (bookOutput) bookOutput.hidden = false;
-      say("The book's code is back; run it to see its output here again.");
+      say(changedPython ? "The book's code and output are back. Python still holds what " +
+        "your run left: run the cell again to give the cells after it the book's values."
+        : "The book's code is back.");
       editor.focus();
     });
     stop.addEventListener("click", () => {
