@@ -4,9 +4,10 @@ A chapter page's worked examples each come with their code cell. The page holds 
 program of its reader notebook (every code cell the reader's notebook keeps, by its index
 in the book's notebook), and the reader may edit one cell and run it in the page's one
 Python (worker.js, host.py). The cell is run after the earlier cells it needs, found by
-name: for every name the cell reads and does not bind itself, the latest earlier cell that
-binds it, and so on for that cell's own needs. A needed cell runs once per page, as a
-notebook's cells run once, so the cells of a page share one namespace, as in Jupyter.
+name: for every name the cell reads (even one it also binds, as in ``x = x + 1``), the
+latest earlier cell that binds it, and so on for that cell's own needs. A needed cell runs
+once per page, as a notebook's cells run once, so the cells of a page share one
+namespace, as in Jupyter.
 
 What a run shows, in order: what the cell printed, the value of its last expression (a
 matplotlib figure as a PNG image, a table by its Markdown, anything else by its ``repr``)
@@ -25,7 +26,7 @@ import builtins
 import contextlib
 import io
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 CELL = "<your code>"  # the file name a cell's code is compiled under
 _BUILTINS = frozenset(dir(builtins))
@@ -62,8 +63,8 @@ class Cell:
 
     index: int
     source: str
-    binds: frozenset = field(default_factory=frozenset)
-    reads: frozenset = field(default_factory=frozenset)
+    binds: frozenset  # the names it binds at module level
+    reads: frozenset  # every name it reads
 
     @classmethod
     def parse(cls, index, source):

@@ -451,7 +451,8 @@
     });
     stop.addEventListener("click", () => {
       stopPython();
-      clients.forEach((client) => client.error({ text: "stopped on request; Run starts it again." }));
+      const text = "stopped on request; Run starts it again.";
+      clients.forEach((client) => client.error({ text }));
     });
     let escaped = false; // Esc, then Tab: the keyboard leaves the editor
     editor.addEventListener("keydown", (event) => {
@@ -472,7 +473,8 @@
   const ready = () => {
     document.querySelectorAll("[data-live-cell]").forEach((box) => {
       box.hidden = false;
-      box.querySelector(".live-cell-edit").addEventListener("click", () => editCell(box), { once: true });
+      box.querySelector(".live-cell-edit")
+        .addEventListener("click", () => editCell(box), { once: true });
     });
     document.querySelectorAll("[data-live-figure]").forEach((button) => {
       button.hidden = false;

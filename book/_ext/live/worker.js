@@ -1,9 +1,9 @@
 // The live book's Python, in one Web Worker per page: it serves every live part of the page,
-// each a client with an id of its own: a figure's explorer, or a worked example's code cell. It loads Pyodide and
-// the packages the live figures need from the book's own origin (never from anywhere
-// else), keeping every file it fetches in the browser's Cache Storage, so that a reload or
-// the next page starts from there; a cached file is checked against the sha256 the official
-// lock gives it before it is used.
+// each a client with an id of its own: a figure's explorer, or a worked example's code
+// cell. It loads Pyodide and the packages the live figures need from the book's own origin
+// (never from anywhere else), keeping every file it fetches in the browser's Cache Storage,
+// so that a reload or the next page starts from there; a cached file is checked against the
+// sha256 the official lock gives it before it is used.
 //   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
 //                   | {type: "close", id} | {type: "run", id, program, index, code}
 //   worker -> page: {type: "progress", step, steps, text}   (the start, for every client)
@@ -134,7 +134,8 @@ with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_l
 del fontlist`);
   }
   // live_cells first: host.py imports it when a code cell runs
-  pyodide.globals.set("sources", pyodide.toPy({ live_cells: await later.cells, live_host: await later.host }));
+  pyodide.globals.set("sources",
+    pyodide.toPy({ live_cells: await later.cells, live_host: await later.host }));
   host = pyodide.runPython(`import sys, types
 for name, source in sources.items():
     module = sys.modules[name] = types.ModuleType(name)
@@ -194,7 +195,8 @@ async function run({ id, program, index, code }) {
   await started;
   const t = performance.now();
   let result = runOnce(program, index, code);
-  const missing = result.outputs.some((o) => o.kind === "error" && /ModuleNotFoundError/.test(o.text));
+  const missing = result.outputs.some((o) => o.kind === "error"
+    && /ModuleNotFoundError/.test(o.text));
   if (missing && closure) { // a package the figures do not load (pyplot needs contourpy...)
     await closure();
     closure = null;
