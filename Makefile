@@ -25,7 +25,7 @@ XDIST := -n $(JOBS)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser live-runtime test-pages serve-student pdf \
+	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser bench-answers-browser live-runtime test-pages serve-student pdf \
 	pdf-student test-pdf FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
@@ -239,6 +239,11 @@ bench-live: $(STAMP)
 # reload, next page, second figure; slider -> new image; the bytes a click fetches.
 bench-live-browser: book
 	LIVE_BASELINE=$(LIVE_BASELINE) PYTHONPATH=tools:book/_ext $(BIN)/python benchmarks/bench_live_browser.py
+
+# The exercises' answer boxes in headless Chromium: the first verdict cold, later verdicts,
+# after a reload, and the bytes the first check fetches (with the live Fig. 13.3 for scale).
+bench-answers-browser: book
+	PYTHONPATH=tools:book/_ext:benchmarks $(BIN)/python benchmarks/bench_answers_browser.py
 
 # The lock and install tool, uv, pinned by the hashes of its wheels (tools/uv.txt), in its
 # own venv (the one pip install of the build).

@@ -36,8 +36,11 @@ WORK_DIR = Path("_build/.student-work")  # doctrees, jupyter_execute/: never pub
 def main(outdir="_build/student/html", builder="html", course=None):
     from jupyter_book.sphinx import build_sphinx
 
-    # a course's assessed exercises (course.toml): their solvers stay out of the edition
-    assessed = list(Course.from_toml(course).assessed) if course else []
+    # a course's assessed exercises (course.toml): their solvers stay out of the edition; its
+    # key draws each student's numbers in the pages' answer boxes
+    course = Course.from_toml(course) if course else None
+    assessed = list(course.assessed) if course else []
+    live_course = {"name": course.name, "key": course.key()} if course else None
 
     outdir = Path(outdir)
     if outdir.resolve().is_relative_to(WORK_DIR.resolve()):
@@ -52,6 +55,7 @@ def main(outdir="_build/student/html", builder="html", course=None):
             "latex_individualpages": False,
             **STUDENT_EDITION,
             "live_assessed": assessed,
+            "live_course": live_course,
         },
         builder=builder,
         warningiserror=True,

@@ -41,7 +41,7 @@ from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.expected_conditions import staleness_of
-from selenium.webdriver.support.ui import WebDriverWait
+from selenium.webdriver.support.ui import Select, WebDriverWait
 
 from rocketlib import G0, simulate_gravity_turn, sounding_rocket
 from rocketlib.examples import EXAMPLE_13_2
@@ -187,7 +187,7 @@ def _open(browser, server, number):
 
 def _runtime_requests(urls):
     return [u for u in urls if "/_static/live/" in u
-            and not u.split("?")[0].endswith(("live.js", "live.css"))]
+            and not u.split("?")[0].endswith(("live.js", "live.css", "answers.js"))]
 
 
 def _only_the_book(browser, server):
@@ -757,4 +757,138 @@ def test_example_13_2_edited_and_run_in_place(browser, server):
     _click(browser, cell.find_element(By.CSS_SELECTOR, ".live-reset"))
     assert editor.get_attribute("value") == original
     assert not cell.find_element(By.CSS_SELECTOR, ".live-cell-output").is_displayed()
+    _only_the_book(browser, server)
+
+
+ANSWERS_PAGE = "book/exercises_13_4.html"
+STUDENT = "s1234567"
+
+
+def _answer_box(browser, exercise_id):
+    return browser.find_element(By.CSS_SELECTOR, f'form.rl-answers[data-exercise="{exercise_id}"]')
+
+
+def _statement_of(browser, exercise_id):
+    return browser.find_element(
+        By.CSS_SELECTOR, f"#ex-{exercise_id.lower().replace('.', '-')} .rl-statement")
+
+
+def _check(browser, box, answers):
+    """Type ``{data-answer: text}`` (and units, ``{data-answer: (text, unit)}``), press Check."""
+    for name, given in answers.items():
+        text, unit = given if isinstance(given, tuple) else (given, None)
+        field = box.find_element(By.CSS_SELECTOR, f'[data-answer="{name}"]')
+        field.clear()
+        field.send_keys(text)
+        if unit:
+            Select(box.find_element(By.CSS_SELECTOR, f'select[data-unit-for="{name}"]')) \
+                .select_by_visible_text(unit)
+    before = box.get_attribute("data-check-ms")
+    _click(browser, box.find_element(By.CSS_SELECTOR, "button[data-check]"))
+    WebDriverWait(browser, 120, poll_frequency=0.05).until(
+        lambda d: box.get_attribute("data-check-ms") != before
+        or "could not" in box.text)
+    return {name: box.find_element(By.CSS_SELECTOR, f'[data-verdict="{name}"]').text
+            for name in answers}
+
+
+def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path):
+    """An id gives a student's numbers; verdicts right and wrong; the file they download grades."""
+    import csv
+    import subprocess
+    import sys
+
+    from live.answers import PRACTICE_KEY  # book/_ext/live/answers.py
+
+    from rocketlib.exercises import EXERCISES, seed_for
+    from rocketlib.exercises.registry import solution
+
+    browser.get_log("performance")
+    browser.get_log("browser")
+    PrefixHandler.requests.clear()
+    browser.execute_cdp_cmd("Page.setDownloadBehavior",
+                            {"behavior": "allow", "downloadPath": str(tmp_path)})
+    browser.get(server + ANSWERS_PAGE)
+    browser.execute_script("localStorage.clear();")
+    browser.refresh()
+    ident = browser.find_element(By.CSS_SELECTOR, "input[data-student-id]")
+    assert ident.is_displayed(), "the student bar stays hidden: answers.js did not run"
+    exercise = EXERCISES["E13.4.1"]
+    statement = _statement_of(browser, "E13.4.1")
+    assert statement.text == exercise.statement()  # the book's numbers
+    assert not _runtime_requests(_requested_urls(browser)), "fetched before the first check"
+    # without an id, a check is against the book's numbers: the book's answer is right
+    one = _answer_box(browser, "E13.4.3")
+    (book_answer,) = solution("E13.4.3").values()
+    shown = _check(browser, one, {"E13.4.3": f"{book_answer:.3f}"})
+    assert shown["E13.4.3"].startswith("✓ Correct"), shown
+    _record("answers: first verdict [ms]", int(one.get_attribute("data-check-ms")))
+    loaded = [u for u in _requested_urls(browser) if u.split("?")[0].endswith((".whl", ".zip"))]
+    assert any("/scipy-" in u for u in loaded), loaded
+    assert not any("/matplotlib-" in u for u in loaded), "a check loaded matplotlib"
+
+    # the student's id: their numbers replace the book's in every box of the page
+    ident.send_keys(STUDENT, Keys.ENTER)
+    seed = seed_for(course_key=PRACTICE_KEY, student_id=STUDENT, exercise_id="E13.4.1")
+    mine = exercise.statement(seed)
+    assert mine != exercise.statement()
+    WebDriverWait(browser, 120, poll_frequency=0.1).until(lambda d: statement.text == mine)
+
+    # right and wrong, each part with its verdict; a unit of the reader's choice
+    right = solution("E13.4.1", seed)
+    box = _answer_box(browser, "E13.4.1")
+    shown = _check(browser, box, {
+        "E13.4.1/propellant_fraction": f"{right['propellant_fraction']:.5f}",
+        "E13.4.1/burn_time": f"{1.2 * right['burn_time']:.1f}"})
+    assert shown["E13.4.1/propellant_fraction"].startswith("✓ Correct"), shown
+    assert shown["E13.4.1/burn_time"].startswith("✗ Not yet"), shown
+    shown = _check(browser, box, {"E13.4.1/burn_time": (f"{right['burn_time'] / 60:.4f}", "min")})
+    assert shown["E13.4.1/burn_time"].startswith("✓ Correct"), shown
+    _record("answers: later verdict [ms]", int(box.get_attribute("data-check-ms")))
+    # text that is no number is refused with its reason, and counts as no answer
+    shown = _check(browser, one, {"E13.4.3": "12,5"})
+    assert "without a comma" in shown["E13.4.3"], shown
+    assert one.find_element(By.CSS_SELECTOR, '[data-answer="E13.4.3"]').get_attribute(
+        "aria-invalid") == "true"
+    if AXE.exists():
+        browser.execute_script(AXE.read_text())
+        assert browser.execute_async_script(RUN_AXE.replace(
+            ".live-figure, .live-cell, .live-cell-editing,'\n"
+            "                                                + ' .live-cell-output",
+            "form.rl-student, form.rl-answers")) == []
+
+    # kept in the browser: after a reload, the numbers and verdicts are there, with no Python
+    browser.get_log("performance")
+    browser.refresh()
+    statement = _statement_of(browser, "E13.4.1")
+    assert statement.text == mine
+    box = _answer_box(browser, "E13.4.1")
+    assert box.find_element(By.CSS_SELECTOR, '[data-verdict="E13.4.1/burn_time"]').text \
+        .startswith("✓ Correct")
+    assert not _runtime_requests(_requested_urls(browser))
+
+    # the answer file, graded by the instructor's command
+    _click(browser, browser.find_element(By.CSS_SELECTOR, "button[data-download-answers]"))
+    WebDriverWait(browser, 30, poll_frequency=0.2).until(
+        lambda d: list(tmp_path.glob("answers-*.json")))
+    (answers,) = tmp_path.glob("answers-*.json")
+    data = json.loads(answers.read_text(encoding="utf-8"))
+    assert data["student_id"] == STUDENT
+    assert {a["seed"] for a in data["answers"] if a["exercise"] == "E13.4.1"} == {seed}
+    course = tmp_path / "course.toml"
+    course.write_text('[course]\nname = "Test course"\nassessed = ["E13.4.1"]\n'
+                      'key_env = "TEST_COURSE_KEY"\n')
+    roster = tmp_path / "roster.csv"
+    roster.write_text(f"student_id,name\n{STUDENT},A. Student\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "rocketlib.grade", "--course", str(course), "--roster",
+         str(roster), str(answers), "-o", str(tmp_path / "grades")],
+        env={**os.environ, "TEST_COURSE_KEY": PRACTICE_KEY}, cwd=tmp_path, capture_output=True,
+        text=True)
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "grades" / "gradebook.csv", encoding="utf-8") as f:
+        (row,) = csv.DictReader(f)
+    # the later answer of each part counts: both right
+    assert row["E13.4.1/propellant_fraction"] == "1" and row["E13.4.1/burn_time"] == "1", row
+    assert row["total"] == "2"
     _only_the_book(browser, server)

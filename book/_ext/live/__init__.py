@@ -22,6 +22,8 @@
 * On every notebook page it puts a ``data-live-notebook`` link that opens the page's
   reader notebook in JupyterLite (``lite.py``, built into ``_lite/``), where Run All
   works in the browser and ``rocketlib.exercises.check()`` answers.
+* In each exercise's box it puts answer boxes, and before a page's first exercise the
+  reader's student id (``answers.py``, ``answers.js``): a check runs in the same Python.
 * JupyterLite serves the reader notebooks (no raw MyST, glued numbers as values; no
   solutions in the student edition) that the ``reader_notebooks`` extension writes.
 
@@ -45,12 +47,12 @@ from sphinx.util import logging
 
 from rocketlib.widgets import EXPLORERS
 
-from . import lite, notices, runtime
+from . import answers, lite, notices, runtime
 
 logger = logging.getLogger(__name__)
 HERE = Path(__file__).resolve().parent
 
-ASSETS = ("live.js", "live.css", "worker.js", "host.py", "cells.py")
+ASSETS = ("live.js", "live.css", "worker.js", "host.py", "cells.py", "answers.js")
 # The chapter pages, whose worked examples' code cells get "Edit and run"
 CHAPTER_PAGE = re.compile(r"^book/13_\d")
 WORKED_EXAMPLE = re.compile(r"\bExample 13\.\d|\bWorked example\b")
@@ -60,6 +62,7 @@ NOT_SHOWN = {"remove-cell", "remove-input", "hide-input", "hide-cell", "remove-o
 
 def _init(app):
     app.live_pages = set()
+    app.answer_pages = set()
     app.live_ok = app.lite_ok = False
     if not app.config.live_book or app.builder.name != "html":
         return
@@ -172,6 +175,9 @@ def _insert(app, doctree, docname):
         return
     if CHAPTER_PAGE.match(docname):
         _live_cells(app, doctree, docname)
+    if answers.insert(app, doctree, docname):
+        app.live_pages.add(docname)
+        app.answer_pages.add(docname)
     if app.lite_ok and str(app.env.doc2path(docname)).endswith(".ipynb"):
         section = next(iter(doctree.findall(nodes.section)), None)
         if section is not None and isinstance(section[0], nodes.title):
@@ -192,6 +198,8 @@ def _page(app, pagename, templatename, context, doctree):
     if pagename in app.live_pages:
         app.add_js_file("live/live.js", defer="defer")
         app.add_css_file("live/live.css")
+    if pagename in app.answer_pages:
+        app.add_js_file("live/answers.js", defer="defer")  # after live.js, whose Python it uses
 
 
 def _finish(app, exception):
@@ -223,6 +231,9 @@ def setup(app):
     # A course's assessed exercise ids (tools/student_edition.py --course): the shipped
     # rocketlib wheel holds no solver of those
     app.add_config_value("live_assessed", [], "env", [list, tuple])
+    # The course of a student edition built for one (tools/student_edition.py --course):
+    # {"name", "key"}, the key drawing each student's numbers; None: answers.PRACTICE_KEY
+    app.add_config_value("live_course", None, "env", [dict, type(None)])
     app.setup_extension("reader_notebooks")  # what JupyterLite serves
     app.connect("config-inited", _wheel_link)
     app.connect("builder-inited", _init)

@@ -4,7 +4,9 @@ The worker (worker.js) runs this under Pyodide once per page. Each live part of 
 is a client with an id of its own: a figure's explorer of :mod:`rocketlib.widgets` (the
 very model Jupyter shows), looked up in its registry by the figure's id, or a worked
 example's code cell, which ``run`` runs in the page's one namespace (``cells.py``, loaded
-by the worker as ``live_cells``). The page drives an explorer with plain values: ``open``
+by the worker as ``live_cells``), or an exercise's answer boxes, which ``check`` grades
+with :func:`rocketlib.exercises.check` against the reader's own variant. The page drives an
+explorer with plain values: ``open``
 describes its controls (:meth:`rocketlib.widgets.Explorer.describe`) so that the page can
 draw them as HTML inputs, ``set`` hands the explorer a value as the reader gave it (the
 explorer checks it), and ``frame`` gives the pixels of its figure. No widget front end, no
@@ -14,9 +16,8 @@ kernel and no second implementation of any explorer: only this table of clients.
 from __future__ import annotations
 
 import json
+import math
 import time
-
-from rocketlib.widgets import EXPLORERS
 
 
 class Host:
@@ -51,8 +52,51 @@ class Host:
                 items.append({"kind": kind, "text": value})
         return json.dumps({"outputs": items, "ran": ran}), images
 
+    def statements(self, ids_json, course_key, student_id):
+        """The questions of exercises ``ids`` as the student ``student_id`` reads them.
+
+        Returns JSON ``{id: {"seed", "text"}}``: the seed (as a str: JavaScript's numbers
+        do not hold 64 bits) and the question; an exercise without parameters has the book's.
+        """
+        from rocketlib.exercises import EXERCISES, seed_for
+
+        shown = {}
+        for exercise_id in json.loads(ids_json):
+            exercise = EXERCISES[exercise_id]
+            seed = seed_for(course_key=course_key, student_id=student_id, exercise_id=exercise_id)
+            shown[exercise_id] = {"seed": str(seed), "text": exercise.statement(seed)}
+        return json.dumps(shown)
+
+    def check(self, exercise_id, answers_json, course_key, student_id):
+        """Check the answers typed into an exercise's boxes: ``{part: [text, unit]}``.
+
+        Each part is checked on its own, against the student's variant when ``student_id``
+        is given (else the book's). Returns JSON ``{"seed", "parts": {part: {"verdict":
+        "correct" | "wrong" | "recorded" | "invalid", "message", "value"}}}``: "invalid" is
+        text that is no number, which the page does not count as an answer.
+        """
+        from rocketlib.exercises import check, seed_for
+
+        seed = (seed_for(course_key=course_key, student_id=student_id, exercise_id=exercise_id)
+                if student_id else None)
+        parts = {}
+        for part, (text, unit) in json.loads(answers_json).items():
+            value = _number(text)
+            if isinstance(value, str):
+                parts[part] = {"verdict": "invalid", "message": value, "value": None}
+                continue
+            verdict = check(exercise_id, {part: (value, unit or None)}, seed=seed).parts[0]
+            recorded = verdict.message.startswith("Recorded")  # an assessed exercise
+            parts[part] = {"verdict": "recorded" if recorded else
+                           "correct" if verdict.correct else "wrong",
+                           "message": verdict.message, "value": value}
+        # a seed is a 64-bit int, more than a JavaScript number holds: sent as its digits
+        return json.dumps({"seed": None if seed is None else str(seed), "parts": parts})
+
     def open(self, client, figure_id, narrow):
         """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""
+        from rocketlib.widgets import EXPLORERS  # here: a page that only checks draws nothing
+
         started = time.perf_counter()
         explorer = EXPLORERS[figure_id].explorer(narrow=bool(narrow))
         self.clients[client] = explorer
@@ -85,3 +129,20 @@ class Host:
         explorer = self.clients.pop(client, None)
         if explorer is not None:
             explorer.figure.clear()
+
+
+def _number(text):
+    """The number a reader typed, or a str saying why it is not one."""
+    text = str(text).strip().replace("\u2212", "-")  # the minus sign a copy from the page has
+    if not text:
+        return "Type a number first."
+    if "," in text:
+        return (f"{text!r}: write the number without a comma (1234.5, not 1,234.5 or "
+                "1234,5).")
+    try:
+        value = float(text)
+    except ValueError:
+        return f"{text!r} is not a number (write, for example, 1234.5 or 1.2e3)."
+    if not math.isfinite(value):
+        return f"{text!r} is not a finite number."
+    return value

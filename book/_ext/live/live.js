@@ -470,6 +470,19 @@
     });
   }
 
+  // The page's other live parts (answers.js, the exercises' answer boxes) use the same Python:
+  // a client is a set of handlers for the worker's messages to its id.
+  window.rocketlibLive = {
+    servedAsFile,
+    NEEDS_SERVER,
+    client: (id, handlers) => {
+      clients.set(id, handlers);
+      if (progress && handlers.progress) handlers.progress(progress);
+    },
+    send: (message) => python().postMessage(message),
+    started: () => worker !== null,
+  };
+
   const ready = () => {
     document.querySelectorAll("[data-live-cell]").forEach((box) => {
       box.hidden = false;

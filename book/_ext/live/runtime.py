@@ -417,7 +417,7 @@ def _bytecode(dest: Path, official: dict) -> dict | None:
     for name in files.values():  # beside the files they were compiled from
         shutil.copy2(cached / name, dest / "pyodide" / name)
     used = json.loads((cached / "live-packages.json").read_text(encoding="utf-8"))
-    load = [{"file": official["packages"][key]["file_name"],
+    load = [{"name": key, "file": official["packages"][key]["file_name"],
              "sha256": official["packages"][key]["sha256"],
              **({"library": key} if official["packages"][key]["package_type"] == "shared_library"
                 else {})} for key in used]
@@ -476,6 +476,8 @@ def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
     manifest = {
         "pyodide": PINS["pyodide"]["version"],
         "packages": names,
+        # what the answer boxes load: numpy, scipy and their closure (no matplotlib)
+        "check": closure(PINS["book"]["check_packages"], official["packages"]),
         "wheels": [*book_wheels, rocketlib.name],
         "lite_packages": [k for k in shipped if k not in names],
         "lite_wheels": lite_wheels,

@@ -6,10 +6,14 @@
 // sha256 the official lock gives it before it is used.
 //   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
 //                   | {type: "close", id} | {type: "run", id, program, index, code}
+//                   | {type: "statements", id, ids, key, student}
+//                   | {type: "check", id, exercise, answers: {part: [text, unit]}, key, student}
 //   worker -> page: {type: "progress", step, steps, text}   (the start, for every client)
 //                   | {type: "ready", id, controls, state, frame, timing}
 //                   | {type: "frame", id, state, frame, timing} | {type: "error", id, text}
 //                   | {type: "ran", id, outputs, images, ran, ms}   (a code cell's run)
+//                   | {type: "statements", id, statements, timing}  (a student's questions)
+//                   | {type: "checked", id, result, timing}   (host.py's check)
 // A frame is {width, height, png: Blob, render, encode}: the figure drawn by Python and
 // encoded here as PNG (the browser's own encoder), with the milliseconds of each; timing
 // adds the update's (Python) and the worker's whole time for the move.
@@ -17,7 +21,6 @@
 
 const base = new URL("./", self.location.href); // .../_static/live/
 const CACHE_PREFIX = "rocketlib-live-";
-let started = null; // the start, a promise of the host, shared by every client
 let pyodide = null;
 let host = null;
 let closure = null; // loads the rest of the closure: for a code cell that imports beyond it
@@ -80,16 +83,22 @@ async function script(path) { // a classic script, through the cache (importScri
   try { importScripts(url); } finally { URL.revokeObjectURL(url); }
 }
 
-async function start() {
+// The start comes in stages, each once per page: Python itself ("boot"), then what a check
+// needs (numpy, scipy and the pure-Python wheels, rocketlib's among them: no matplotlib),
+// then what a figure draws with (matplotlib and the rest of the figures' packages). A page
+// that only checks answers never loads the third.
+let manifest = null;
+let later = null; // files fetched while Python starts
+const stages = new Map(); // "check" | "draw" -> the promise of its timing
+
+async function boot() {
   const t0 = performance.now();
-  const manifest = await manifestAndCache();
+  manifest = await manifestAndCache();
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
-  const steps = 4;
-  progress(0, steps, `Loading Python (Pyodide ${manifest.pyodide})`);
+  progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
   const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
-  const later = { // fetched while Python starts
+  later = {
     bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
-    fontlist: manifest.fontcache && text(manifest.fontcache),
     host: text("host.py"),
     cells: text("cells.py"),
   };
@@ -99,40 +108,6 @@ async function start() {
     indexURL: new URL("pyodide/", base).href,
     ...(manifest.bytecode ? { stdLibURL: new URL(manifest.bytecode.stdlib, base).href } : {}),
   });
-  const t1 = performance.now();
-  // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
-  // packages it never imports to draw), or else the closure, by name. A shared library
-  // (OpenBLAS, under scipy) loads by name only, and first: the packages loaded by URL do not
-  // wait for what they link to.
-  const entries = manifest.bytecode ? manifest.bytecode.load : [];
-  const libraries = entries.filter((p) => p.library).map((p) => p.library);
-  const load = manifest.bytecode ? entries.filter((p) => !p.library).map(({ file, sha256: hex }) => {
-    const url = new URL(`pyodide/${file}`, base).href;
-    sums.set(url, btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
-    return url;
-  }) : manifest.packages;
-  let loaded = 0;
-  const total = libraries.length + load.length + manifest.wheels.length;
-  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, "Loading numpy, scipy and matplotlib"); };
-  self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
-  progress(1, steps, "Loading numpy, scipy and matplotlib");
-  if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
-  await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
-    { messageCallback: () => {} });
-  self.fetch = cachedFetch;
-  const t2 = performance.now();
-  progress(2, steps, "Starting rocketlib");
-  if (manifest.bytecode) { // compiled once at build time, checked against each source's hash
-    pyodide.unpackArchive(await later.bytecode, "zip", { extractDir: "/" });
-  }
-  if (manifest.fontcache) { // matplotlib's font cache, built at build time (seconds here)
-    pyodide.globals.set("fontlist", await later.fontlist);
-    pyodide.runPython(`import importlib.util, os
-with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_locations[0],
-                       "fontlist.json"), "w") as f:
-    f.write(fontlist)
-del fontlist`);
-  }
   // live_cells first: host.py imports it when a code cell runs
   pyodide.globals.set("sources",
     pyodide.toPy({ live_cells: await later.cells, live_host: await later.host }));
@@ -143,9 +118,80 @@ for name, source in sources.items():
 del sources
 sys.modules["live_host"].Host()`);
   closure = () => pyodide.loadPackage(manifest.packages, { messageCallback: () => {} });
-  const t3 = performance.now();
-  progress(3, steps, "Drawing the figure");
-  return { runtime: t1 - t0, packages: t2 - t1, imports: t3 - t2 };
+  return { runtime: performance.now() - t0 };
+}
+
+// The bytecode compiled at build time (checked against each source's hash), a .pyc only
+// where its source is installed: the rest waits for the stage that loads its package.
+const UNPACK = `import io, os, zipfile
+with zipfile.ZipFile(io.BytesIO(bytecode.to_py())) as archive:
+    for info in archive.infolist():
+        folder, name = os.path.split("/" + info.filename)
+        source = os.path.join(os.path.dirname(folder), name.split(".")[0] + ".py")
+        if os.path.exists(source) and not os.path.exists("/" + info.filename):
+            archive.extract(info, "/")
+del bytecode`;
+
+async function load(kind) {
+  const t1 = performance.now();
+  const steps = kind === "check" ? 3 : 4;
+  const what = kind === "check" ? "numpy and scipy" : "numpy, scipy and matplotlib";
+  // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
+  // packages it never imports to draw), or else the closure, by name; a check takes only
+  // those of numpy and scipy. A shared library (OpenBLAS, under scipy) loads by name only,
+  // and first: the packages loaded by URL do not wait for what they link to.
+  const checks = new Set(manifest.check || []);
+  const entries = (manifest.bytecode ? manifest.bytecode.load : [])
+    .filter((p) => kind !== "check" || checks.has(p.name));
+  const libraries = entries.filter((p) => p.library).map((p) => p.library);
+  const load = manifest.bytecode ? entries.filter((p) => !p.library).map(({ file, sha256: hex }) => {
+    const url = new URL(`pyodide/${file}`, base).href;
+    sums.set(url, btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
+    return url;
+  }) : (kind === "check" ? [...checks] : manifest.packages);
+  let loaded = 0;
+  const total = libraries.length + load.length + manifest.wheels.length;
+  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, `Loading ${what}`); };
+  self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
+  progress(1, steps, `Loading ${what}`);
+  if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
+  await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
+    { messageCallback: () => {} });
+  self.fetch = cachedFetch;
+  const t2 = performance.now();
+  progress(2, steps, "Starting rocketlib");
+  if (manifest.bytecode) {
+    pyodide.globals.set("bytecode", await later.bytecode);
+    pyodide.runPython(UNPACK);
+  }
+  if (kind === "draw") {
+    pyodide.runPython('import matplotlib\nmatplotlib.use("agg")');
+    if (manifest.fontcache) { // matplotlib's font cache, built at build time (seconds here)
+      pyodide.globals.set("fontlist", await text(manifest.fontcache));
+      pyodide.runPython(`import importlib.util, os
+with open(os.path.join(importlib.util.find_spec("matplotlib").submodule_search_locations[0],
+                       "fontlist.json"), "w") as f:
+    f.write(fontlist)
+del fontlist`);
+    }
+  }
+  progress(steps - 1, steps, kind === "check" ? "Checking" : "Drawing the figure");
+  return { packages: t2 - t1, imports: performance.now() - t2 };
+}
+
+const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
+
+// The stages up to `kind`, each started once; their timing, and whether all had run before.
+async function start(kind) {
+  const warm = stages.has(kind);
+  if (!stages.has("boot")) stages.set("boot", boot());
+  const timing = { ...(await stages.get("boot")) };
+  for (const stage of kind === "draw" ? ["check", "draw"] : ["check"]) {
+    if (stage === "check" && kind === "draw" && !stages.has("check")) continue; // one load
+    if (!stages.has(stage)) stages.set(stage, load(stage));
+    Object.assign(timing, await stages.get(stage));
+  }
+  return { ...timing, warm };
 }
 
 const canvases = new Map(); // "w x h" -> OffscreenCanvas
@@ -165,9 +211,7 @@ async function frame(id) {
 }
 
 async function open({ id, figure, narrow }) {
-  const first = started === null;
-  if (first) started = start();
-  const timing = { ...(await started), warm: !first };
+  const timing = await start("draw");
   const t = performance.now();
   const opened = JSON.parse(host.open(id, figure, narrow));
   timing.figure = performance.now() - t;
@@ -191,8 +235,7 @@ function runOnce(program, index, code) {
 }
 
 async function run({ id, program, index, code }) {
-  if (started === null) started = start();
-  await started;
+  await start("draw");
   const t = performance.now();
   let result = runOnce(program, index, code);
   const missing = result.outputs.some((o) => o.kind === "error"
@@ -207,6 +250,35 @@ async function run({ id, program, index, code }) {
     images: result.images.map((bytes) => new Blob([bytes], { type: "image/png" })) });
 }
 
+// An exercise's questions for one student, and the check of the answers in its boxes; a
+// package beyond numpy and scipy that a solver imports is loaded on the first need.
+async function python(call) {
+  let result = call();
+  if (/ModuleNotFoundError/.test(result.error || "") && closure) {
+    await closure();
+    closure = null;
+    result = call();
+  }
+  if (result.error) throw new Error(result.error);
+  return result.value;
+}
+const calling = (fn) => () => {
+  try { return { value: JSON.parse(fn()) }; } catch (error) { return { error: String(error.message || error) }; }
+};
+
+async function statements({ id, ids, key, student }) {
+  const timing = await start("check");
+  const shown = await python(calling(() => host.statements(JSON.stringify(ids), key, student)));
+  self.postMessage({ type: "statements", id, statements: shown, timing });
+}
+
+async function check({ id, exercise, answers, key, student }) {
+  const timing = await start("check");
+  const t = performance.now();
+  const result = await python(calling(() => host.check(exercise, JSON.stringify(answers), key, student)));
+  self.postMessage({ type: "checked", id, result, timing: { ...timing, check: performance.now() - t } });
+}
+
 let queue = Promise.resolve(); // one message at a time, in order
 self.onmessage = ({ data }) => {
   queue = queue.then(async () => {
@@ -214,6 +286,8 @@ self.onmessage = ({ data }) => {
       if (data.type === "open") await open(data);
       else if (data.type === "set") await set(data);
       else if (data.type === "run") await run(data);
+      else if (data.type === "check") await check(data);
+      else if (data.type === "statements") await statements(data);
       else if (data.type === "close" && host) host.close(data.id);
     } catch (error) {
       self.postMessage({ type: "error", id: data.id, text: String((error && error.message) || error) });
