@@ -107,6 +107,17 @@ def _around(name, default, *, spread, unit, decimals):
     ),
     # below orbital speed gravity turns the path down: at most g/v = 3.7 deg/s at 150 m/s
     answer_range={"gamma_rate": (-4.0, 0.0)},
+    grading_notes=(
+        "Full credit needs Eq. 13.7 with no thrust or drag across the path, gravity at the stated "
+        "height and the rate in deg/s, negative. Half credit for the right formula with a slip in "
+        "units or in the sign."
+    ),
+    misconceptions=(
+        "Answers in rad/s: the number is a factor 180/pi too small.",
+        "Drops the v/(R_E + h) term, the flat-earth version of the equation.",
+        "Uses sin(gamma) where Eq. 13.7 has cos(gamma).",
+        "Reports a positive rate although gravity bends the path downwards below orbital speed.",
+    ),
 )
 def _e13_2_1(*, speed, gamma_deg, altitude_km):
     return {"gamma_rate": flight_path_angle_rate(speed, gamma_deg=gamma_deg,
@@ -124,6 +135,17 @@ def _e13_2_1(*, speed, gamma_deg, altitude_km):
         "for any angle short of vertical (Eq. 13.7 with g from Eq. 1.36)?"
     ),
     parts=(Part("speed", "speed with dgamma/dt = 0", "m/s", rel_tol=0.005),),
+    grading_notes=(
+        "The working should set dgamma/dt to zero and notice that the angle drops out: what is "
+        "left is the circular speed at that height. Credit a clear statement of that even when the"
+        " arithmetic slips."
+    ),
+    misconceptions=(
+        "Uses g0 with the radius R_E + h, mixing surface gravity with the orbit's radius.",
+        "Uses R_E in place of R_E + h.",
+        "Gives the escape speed, a factor sqrt(2) too large.",
+        "Leaves the altitude in km inside the square root.",
+    ),
 )
 def _e13_2_2():
     h = 250e3
@@ -148,6 +170,16 @@ def _e13_2_2():
     ),
     # between a slow climb and the circular speed (7.9 km/s at the ground)
     answer_range={"speed": (300.0, 7.9e3)},
+    grading_notes=(
+        "Setting Eq. 13.7 equal to the given rate leads to a quadratic in v with one positive "
+        "root; accept a numerical solution as well. Half credit for the right equation solved with"
+        " the rate still in deg/s."
+    ),
+    misconceptions=(
+        "Keeps the rate in deg/s instead of converting it to rad/s.",
+        "Flips the sign of the rate, which gives a speed above orbital speed or no root.",
+        "Drops the v/(R_E + h) term and solves a linear equation instead.",
+    ),
 )
 def _e13_2_3(*, altitude_km, gamma_deg, rate):
     h = altitude_km * 1e3
@@ -187,6 +219,17 @@ def _e13_2_3(*, altitude_km, gamma_deg, rate):
     ),
     # c_a - (101.325 - 40) kPa 1.6 m^2 / 150 kg/s > 1500 m/s; c_a + 100 kPa 1.6 m^2 / 150 kg/s
     answer_range={"c_sea_level": (1.5e3, 4e3), "c_vacuum": (2.2e3, 4.6e3)},
+    grading_notes=(
+        "Both parts come from c = c_a + (p_e - p_a) A_e / mdot; the vacuum part needs only p_a set"
+        " to zero. Give one part's credit when the formula is right and only the pressure units "
+        "are off."
+    ),
+    misconceptions=(
+        "Pressures left in kPa, so the pressure term is a thousand times too small.",
+        "Writes the pressure term with the wrong sign, p_a - p_e.",
+        "Gives the nozzle speed c_a itself as the effective exhaust velocity.",
+        "Divides the pressure thrust by the thrust rather than by the mass flow rate.",
+    ),
 )
 def _e13_3_1(*, mdot, c_a, exit_area, p_e_kpa):
     engine = dict(c_a=c_a, p_e=p_e_kpa * 1e3, A_e=exit_area)
@@ -219,6 +262,15 @@ def _e13_3_1(*, mdot, c_a, exit_area, p_e_kpa):
     # a chemical engine (Isp 250 to 450 s)
     valid=lambda v: 250 <= v["thrust_mn"] * 1e6 / (v["mdot"] * G0) <= 450,
     answer_range={"isp": (250.0, 450.0), "burn_time": (40.0, 700.0)},
+    grading_notes=(
+        "Part (a) is the thrust over the weight flow, Isp = F / (mdot g0); part (b) is the "
+        "propellant mass over the flow rate. Grade the parts independently."
+    ),
+    misconceptions=(
+        "Gives F / mdot, the exhaust velocity in m/s, as the specific impulse (Isp against c).",
+        "Divides by a local g instead of the standard g0.",
+        "Forgets to turn MN into N or tonnes into kg.",
+    ),
 )
 def _e13_3_2(*, thrust_mn, mdot, propellant_t):
     return {"isp": specific_impulse(thrust_mn * 1e6, mdot), "burn_time": propellant_t * 1e3 / mdot}
@@ -235,6 +287,17 @@ def _e13_3_2(*, thrust_mn, mdot, propellant_t):
         "thrust at sea level?"
     ),
     parts=(Part("thrust_gain", "thrust gain", "N", rel_tol=0.005),),
+    grading_notes=(
+        "The gain is the ambient pressure times the exit area; the flow and the exhaust speed "
+        "cancel. This exercise has no variant and is answered for the book's engine of E13.3.1: a "
+        "student who used the numbers of their own E13.3.1 variant reasoned rightly, so grade the "
+        "working by hand."
+    ),
+    misconceptions=(
+        "Uses p_e instead of p_a in the difference.",
+        "Computes the two thrusts from rounded exhaust velocities and loses the small difference.",
+        "Takes the ratio of the two thrusts instead of their difference.",
+    ),
 )
 def _e13_3_3():
     vacuum = thrust(250.0, c_a=2800.0, p_e=70e3, p_a=0.0, A_e=1.2)
@@ -275,6 +338,18 @@ def _e13_3_3():
     ),
     # a small sounding rocket: a few km/s, and tens to hundreds of km up
     answer_range={"burnout_speed": (1e3, 4e3), "max_altitude": (50e3, 800e3)},
+    grading_notes=(
+        "Follow the flight in four legs: first burn, coast, second burn, coast to the top. Give "
+        "the speed full credit on its own; for the height, give partial credit when only the climb"
+        " during one leg is missing."
+    ),
+    misconceptions=(
+        "Forgets the gravity loss g0 t_b of each burn (the answer for field-free space).",
+        "Keeps stage 1's empty mass in the mass ratio of stage 2.",
+        "Leaves stage 2 and the payload out of stage 1's initial mass.",
+        "Ignores the speed lost and the height gained while coasting between the stages.",
+        "Stops the height at second-stage burnout instead of adding the coast to the top.",
+    ),
 )
 def _p13_1(*, payload, coast, **stage_data):
     stages = tuple(
@@ -319,6 +394,19 @@ def _p13_1(*, payload, coast, **stage_data):
     valid=lambda v: 0.10 <= 1 - v["booster_propellant"] / v["booster_mass"] <= 0.20,
     # from a few per cent of the liftoff mass (2.2 million kg) down to nearly nothing
     answer_range={"payload_mass": (10e3, 250e3)},
+    grading_notes=(
+        "First the budget: circular speed at the orbit plus the losses, less the eastward help of "
+        "the earth's spin at the site. Then find the payload that the two stages in series give "
+        "that speed, by iteration or a root finder. Half credit for a correct budget."
+    ),
+    misconceptions=(
+        "Leaves out the earth's rotation, or adds it to the requirement instead of subtracting "
+        "it.",
+        "Uses the speed of an orbit at R_E instead of R_E + h.",
+        "Counts one booster instead of the pair in stage 1's masses.",
+        "Takes the cosine of the latitude in radians when it is given in degrees.",
+        "Fires both stages at one Isp instead of one after the other.",
+    ),
 )
 def _p13_2(*, booster_mass, booster_propellant, isp_1, isp_2, propellant_2, dry_2):
     first, second = PROBLEM_13_2.stages
@@ -352,6 +440,17 @@ def _p13_2(*, booster_mass, booster_propellant, isp_1, isp_2, propellant_2, dry_
         Parameter("thrust_to_weight", default=0.8, low=0.5, high=1.5, unit="", decimals=1),
     ),
     answer_range={"propellant_fraction": (0.3, 0.85), "burn_time": (60.0, 1000.0)},
+    grading_notes=(
+        "The propellant fraction follows from the rocket equation alone; the burn time then uses "
+        "that fraction, the Isp and the thrust-to-weight ratio. Give follow-through credit for (b)"
+        " when (a) is wrong but used consistently."
+    ),
+    misconceptions=(
+        "Leaves delta-v in km/s inside the exponent.",
+        "Reports the mass ratio n instead of the propellant fraction 1 - 1/n.",
+        "Divides the Isp by the thrust-to-weight ratio and forgets the propellant fraction.",
+        "Takes the weight with a local g although the statement fixes it with g0.",
+    ),
 )
 def _e13_4_1(*, isp, delta_v_kms, thrust_to_weight):
     fraction = propellant_fraction(delta_v_kms * 1e3, isp)  # Eq. (13.30)
@@ -372,6 +471,17 @@ def _e13_4_1(*, isp, delta_v_kms, thrust_to_weight):
         "horizontally (gamma = 0)?"
     ),
     parts=(Part("pitchover_angle", "pitchover angle", "deg", rel_tol=0.0, abs_tol=1e-3),),
+    grading_notes=(
+        "The answer comes from a search: fly the turn, read the burnout flight-path angle and "
+        "adjust gamma_0 until it is zero. The result is very sensitive, so the tolerance is a "
+        "small absolute one; give partial credit for a sound bracketing method that stopped early."
+    ),
+    misconceptions=(
+        "Keeps the chapter's pitchover height instead of the new one.",
+        "Aims at a burnout altitude instead of a level burnout.",
+        "Passes the angle in radians to a function that expects degrees.",
+        "Reports the burnout angle instead of the initial angle that was searched for.",
+    ),
 )
 def _e13_4_2():
     return {"pitchover_angle": pitchover_angle_for(0.0, pitchover_altitude=300.0,
@@ -402,6 +512,15 @@ def _e13_4_2():
     valid=lambda v: 1 <= round(100 * (v["gamma_from_deg"] - v["gamma_to_deg"])) <= 3,
     # each 0.01 deg less costs some 15 to 17 km here (Fig. 13.3)
     answer_range={"altitude_change": (-60e3, -10e3)},
+    grading_notes=(
+        "Two flights and a difference; the answer must be negative, as the statement asks. Full "
+        "credit for the right magnitude with the wrong sign is too generous: give half."
+    ),
+    misconceptions=(
+        "Gives the change as a positive number.",
+        "Subtracts burnout altitudes rounded to the km, which wipes out the difference.",
+        "Changes the pitchover altitude along with the angle.",
+    ),
 )
 def _e13_4_3(*, gamma_from_deg, gamma_to_deg):
     before = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=gamma_from_deg)
@@ -426,6 +545,16 @@ def _e13_4_3(*, gamma_from_deg, gamma_to_deg):
         Part("max_q", "maximum dynamic pressure at gamma_0 = 89.80 deg", "Pa", rel_tol=0.03),
     ),
     figure="Fig. 13.3",
+    grading_notes=(
+        "Readings off the explorer: the tolerance allows for reading a chart, not for reading the "
+        "wrong line. Check the units the student wrote down."
+    ),
+    misconceptions=(
+        "Reports the altitude in km and the dynamic pressure in kPa without saying so.",
+        "Reads both values at one pitchover angle.",
+        "Reads a value off the wrong curve of the explorer.",
+        "Changes the vehicle from the chapter's defaults before reading.",
+    ),
 )
 def _e13_4_4():
     steep = simulate_gravity_turn(**_EXAMPLE_13_3, pitchover_angle_deg=89.90)
@@ -446,6 +575,16 @@ def _e13_4_4():
         "does it carry?"
     ),
     parts=(Part("payload_gain", "extra payload", "kg", rel_tol=0.02),),
+    grading_notes=(
+        "Only the launch site's rotational help changes; the payload must be found again for the "
+        "smaller requirement and subtracted from the Kennedy one. Half credit for the right change"
+        " in the delta-v budget with no payload."
+    ),
+    misconceptions=(
+        "Gives the Kourou payload itself instead of the gain.",
+        "Evaluates cos(latitude) with the latitude taken as radians.",
+        "Changes the losses or the orbit along with the site.",
+    ),
 )
 def _e13_4_5():
     def payload(latitude_deg):
@@ -477,6 +616,17 @@ def _example_13_3_flight():
         "13.3. An estimate within 10 % of the simulated flight's own loss is accepted."
     ),
     parts=(Part("gravity_loss", "gravity loss", "m/s", rel_tol=0.10),),
+    grading_notes=(
+        "A linear fall of sin(gamma) in time makes the integral g0 t_b times the mean of the two "
+        "sines. Accept any estimate of that kind within the stated margin; the method earns credit"
+        " even when a number from Example 13.3 is misread."
+    ),
+    misconceptions=(
+        "Averages gamma itself and takes the sine of the mean.",
+        "Uses the vertical-flight loss g0 t_b, which is far too large.",
+        "Uses cos(gamma), the term of the other equation of motion.",
+        "Takes the sine of the burnout angle in radians when it is given in degrees.",
+    ),
 )
 def _e13_4_6():
     # graded against the flight itself: the estimate is the student's, the truth is this
@@ -503,6 +653,17 @@ def _e13_4_6():
     parts=(
         Part("burnout_altitude", "burnout altitude", "m", rel_tol=0.001),
         Part("burnout_speed", "burnout speed", "m/s", rel_tol=0.001),
+    ),
+    grading_notes=(
+        "The numbers test the integrator: with a correct RK4 step both parts fall well inside the "
+        "tolerance, while Euler's method at the same step does not. When they miss, look at the "
+        "step function and at the switch at the pitchover before anything else."
+    ),
+    misconceptions=(
+        "Weights the four slopes wrongly, or evaluates the middle slopes at a full step.",
+        "Never switches from vertical flight to gamma = gamma_0 at the pitchover time.",
+        "Runs for a fixed time that does not end exactly at burnout.",
+        "Uses surface gravity throughout instead of Eq. (1.36).",
     ),
 )
 def _e13_4_7():
@@ -536,6 +697,17 @@ def _e13_4_7():
     ),
     # the tug stays lighter than twice its payload: its empty mass is fixed by the four-to-one split
     answer_range={"empty_mass": (500.0, 8000.0)},
+    grading_notes=(
+        "Write one rocket equation per leg: going out the tug carries the payload and all its "
+        "propellant, coming back only itself and the reserve. Two equations in the empty mass and "
+        "the return propellant; half credit for setting them up correctly."
+    ),
+    misconceptions=(
+        "Carries the payload on the return leg as well.",
+        "Splits the propellant evenly between the legs, ignoring the four-to-one ratio.",
+        "Treats the round trip as one burn of twice the delta-v.",
+        "Uses km/s against an exhaust velocity in m/s.",
+    ),
 )
 def _p13_3(*, payload, delta_v_kms, isp):
     # the statement's legs are equal (Problem 13.3's are): one speed for both
@@ -577,6 +749,17 @@ def _p13_3(*, payload, delta_v_kms, isp):
         **{f"m_E{i}": (100.0, 30e3) for i in (1, 2, 3)},
         **{f"m0_{i}": (10e3, 200e3) for i in (1, 2, 3)},
     },
+    grading_notes=(
+        "One point per part. Once n is known everything else follows from the similar-stage "
+        "relations, so give follow-through credit to parts that are right for a wrong n. The stage"
+        " masses go down the stack in a fixed ratio, which is a quick check of the working."
+    ),
+    misconceptions=(
+        "Mixes up the payload ratio lambda and the payload fraction pi_PL.",
+        "Divides the propellant or the empty mass equally among the three stages.",
+        "Counts the payload in the structural ratio.",
+        "Gives stage 1's initial mass without the upper stages and payload it carries.",
+    ),
 )
 def _p13_4(*, isp, total_mass, empty_mass, payload_mass):
     vehicle = dataclasses.replace(PROBLEM_13_4, isp=isp, total_mass=total_mass,
@@ -609,6 +792,16 @@ def _p13_4(*, isp, total_mass, empty_mass, payload_mass):
                   decimals=2),
     ),
     answer_range={"n_stages": (2.0, 12.0)},
+    grading_notes=(
+        "An exact whole number, so watch for an off-by-one answer: the question asks for the N at "
+        "which the step to N + 1 first gains less than the stated share. Give half credit for a "
+        "neighbouring N with a correct table of speeds."
+    ),
+    misconceptions=(
+        "Answers N + 1, the stage count reached after the small gain.",
+        "Compares absolute gains in m/s with the percentage in the statement.",
+        "Uses the burnout speed of one stage for every N instead of the N-stage formula.",
+    ),
 )
 def _e13_5_1(*, isp, structural_ratio, payload_fraction):
     def speed(n):
@@ -643,6 +836,15 @@ def _e13_5_1(*, isp, structural_ratio, payload_fraction):
     ),
     # more than any chemical engine's 460 s for the heavier stages: the point of the exercise
     answer_range={"isp": (250.0, 650.0)},
+    grading_notes=(
+        "Solve the single-stage speed, Isp g0 ln of the mass ratio, for Isp. The structural ratio "
+        "enters the mass ratio; give half credit when it is left out."
+    ),
+    misconceptions=(
+        "Takes the mass ratio as one over the payload fraction, ignoring the structure.",
+        "Leaves the required speed in km/s.",
+        "Divides by a local g or forgets g0 altogether.",
+    ),
 )
 def _e13_5_2(*, structural_ratio, payload_fraction, delta_v_kms):
     # Eq. (13.43) is proportional to Isp: scale the speed of a 1 s stage.
@@ -669,6 +871,15 @@ def _e13_5_2(*, structural_ratio, payload_fraction, delta_v_kms):
         Parameter("speed_over_c", default=1.5, low=1.0, high=1.8, unit="", decimals=1),
     ),
     answer_range={"payload_ratio": (0.05, 0.5)},
+    grading_notes=(
+        "The reading can be checked by turning n = (1 + lambda) / (epsilon + lambda) round; the "
+        "tolerance is for reading the chart, so a value computed exactly is fine too."
+    ),
+    misconceptions=(
+        "Reads the curve of another structural ratio.",
+        "Gives the payload fraction, which the chart does not show, instead of the payload ratio.",
+        "Reads the speed as km/s instead of as a multiple of Isp g0.",
+    ),
 )
 def _e13_5_3(*, speed_over_c):
     return {"payload_ratio": payload_ratio(math.exp(speed_over_c), 0.10)}
@@ -712,6 +923,16 @@ def _stage_speeds(values, n_stages):
         burnout_velocity_limit(v["isp"], structural_ratio=v["structural_ratio"],
                                payload_fraction=v["payload_fraction"])),
     answer_range={"n_stages": (2.0, 15.0), "speed_limit": (12.5e3, 20e3)},
+    grading_notes=(
+        "Part (a) is a whole number and must be exact: the first N whose point reaches the speed. "
+        "Part (b) is the limit the chart's points approach; the closed form Isp g0 (1 - epsilon) "
+        "ln(1 / pi_PL) gives it too and earns full credit."
+    ),
+    misconceptions=(
+        "Gives the N just below the target, where the point is still short of it.",
+        "Leaves the factor (1 - epsilon) out of the limit.",
+        "Reads the limit off the last point drawn instead of the value the points approach.",
+    ),
 )
 def _e13_5_4(**values):
     n = 1
@@ -738,6 +959,15 @@ def _e13_5_4(**values):
         Parameter("structural_ratio", default=0.10, low=0.05, high=0.20, unit="", decimals=2),
     ),
     answer_range={"payload_fraction": (0.01, 0.15)},
+    grading_notes=(
+        "Invert the limit formula for the payload fraction. The working needs the logarithm taken "
+        "the right way round; the result is a small number well below one."
+    ),
+    misconceptions=(
+        "Drops the factor (1 - epsilon).",
+        "Inverts ln(1 / pi_PL) as ln(pi_PL) and gets a fraction above one.",
+        "Forgets g0, treating Isp as a speed.",
+    ),
 )
 def _e13_5_5(*, isp, structural_ratio):
     # Eq. (13.61) solved for the payload fraction
@@ -770,6 +1000,16 @@ def _e13_5_5(*, isp, structural_ratio):
         Parameter("mass_ratio", default=3.0, low=1.5, high=6.0, unit="", decimals=1),
     ),
     answer_range={"exhaust_velocity": (2.1e3, 4.6e3), "delta_v": (8e2, 8.2e3)},
+    grading_notes=(
+        "The explanation counts as much as the numbers: g0 in c = Isp g0 is a fixed conversion "
+        "factor, not the gravity where the engine is. The checker sees only the numbers, so read "
+        "the explanation and grade it by hand."
+    ),
+    misconceptions=(
+        "Agrees with the classmate and sets g to almost zero (the error to be found).",
+        "Uses log base 10 in the rocket equation.",
+        "Writes the mass ratio upside down and gets a negative speed.",
+    ),
 )
 def _e13_5_6(*, isp, mass_ratio):
     # g0 is a fixed unit conversion (Eq. 13.21), not the local gravity
@@ -798,6 +1038,16 @@ def _e13_5_6(*, isp, mass_ratio):
         "z = 0.1716 at (0.2929, -0.7071); z = 5.828 at (1.707, 0.7071); "
         "z = 0 at (0, 0) and (1, -1)"
     ),
+    grading_notes=(
+        "Three values: the global maximum, the local maximum and the minimum (zero, hence an "
+        "absolute tolerance). Give credit per value; points without values earn nothing from the "
+        "checker but show the method."
+    ),
+    misconceptions=(
+        "Finds only the largest and smallest values and misses the local maximum.",
+        "Gives the coordinates of the points instead of the values of z.",
+        "Divides by x + y and loses the solutions where z = 0.",
+    ),
 )
 def _p13_5():
     found = extrema_on_circle(**PROBLEM_13_5.extrema_on_circle_inputs())
@@ -824,6 +1074,16 @@ def _p13_5():
     parts=(
         Part("shortfall_estimate", "shortfall by the 1/N formula", "m/s", rel_tol=0.005),
         Part("shortfall", "shortfall from Eqs. (13.59) and (13.61)", "m/s", rel_tol=0.005),
+    ),
+    grading_notes=(
+        "Part (i) is a derivation graded by hand: the expansion of exp(ln(pi_PL)/N) to second "
+        "order, kept through the product. Part (ii) checks it: the estimate and the exact "
+        "shortfall should be close but not equal."
+    ),
+    misconceptions=(
+        "Stops at first order, which gives the limit and no shortfall.",
+        "Loses a sign because ln(pi_PL) is negative.",
+        "Reports the limit or the N-stage speed instead of their difference.",
     ),
 )
 def _e13_5_7():
@@ -860,6 +1120,16 @@ def _e13_5_7():
     ),
     # tens to a few hundred times the 10 kg payload
     answer_range={"total_mass": (100.0, 5000.0)},
+    grading_notes=(
+        "The two stages differ, so the equal-mass-ratio answer of Section 13.5 does not apply: the"
+        " Lagrange condition has to be solved for the multiplier. Half credit for a correct set-up"
+        " with an arithmetic slip."
+    ),
+    misconceptions=(
+        "Gives both stages the same mass ratio, the restricted solution.",
+        "Reports the mass without the payload, or the propellant only.",
+        "Swaps the stage data between the first and the second stage.",
+    ),
 )
 def _p13_6(**stages):
     inputs = PROBLEM_13_6.optimal_staging_inputs(
@@ -895,6 +1165,15 @@ def _p13_6(**stages):
     ),
     # a launcher of 5 to 100 payload masses, each stage doing part of the work
     answer_range={"total_mass": (10e3, 1e6), "n1": (1.1, 8.0)},
+    grading_notes=(
+        "Optimal staging of two unlike stages; part (b) is the mass ratio, a pure number above "
+        "one. Give follow-through credit for (b) when the multiplier is right and (a) slips."
+    ),
+    misconceptions=(
+        "Gives the payload ratio or the step mass in (b) instead of the mass ratio.",
+        "Defines the mass ratio as final over initial mass, a number below one.",
+        "Fires the stages in the wrong order.",
+    ),
 )
 def _e13_6_1(*, isp_1, structural_ratio_1, isp_2, structural_ratio_2, payload_mass,
              delta_v_kms):
@@ -919,6 +1198,16 @@ def _e13_6_1(*, isp_1, structural_ratio_1, isp_2, structural_ratio_2, payload_ma
         Part("total_mass", "total mass", "kg", rel_tol=0.005),
         Part("step_mass_1", "step mass of stage 1", "kg", rel_tol=0.005),
     ),
+    grading_notes=(
+        "This one has no variant: the answer is for the book's E13.6.1 with its stages swapped. A "
+        "student who swapped the stages of their own variant did the right thing; grade that by "
+        "hand. The comparison asked for is the point: the efficient stage belongs on top."
+    ),
+    misconceptions=(
+        "Gives stage 1's initial mass, with the upper stage and payload, as its step mass.",
+        "Keeps the structural ratios with their old positions while swapping the Isp values.",
+        "Concludes that the order does not matter because the total delta-v is the same.",
+    ),
 )
 def _e13_6_2():
     r = optimal_staging(9e3, isp=[450.0, 300.0], structural_ratio=[0.15, 0.10], payload_mass=5000.0)
@@ -940,6 +1229,15 @@ def _e13_6_2():
         Part("f_max", "largest value of f", rel_tol=0.005),
         Part("f_min", "smallest value of f", rel_tol=0.005),
         Part("eta", "Lagrange multiplier at the maximum", rel_tol=0.005),
+    ),
+    grading_notes=(
+        "Two extreme values and one multiplier; the sign of eta depends on writing h = f + eta g "
+        "exactly as stated. Give half credit for eta with the opposite sign from h = f - eta g."
+    ),
+    misconceptions=(
+        "Uses the convention h = f - eta g and reports eta with the opposite sign.",
+        "Misses the negative minimum, taking x y^2 as never negative.",
+        "Gives the points instead of the values of f.",
     ),
 )
 def _e13_6_3():
@@ -977,6 +1275,16 @@ def _e13_6_3():
     answer_range={"n": (1.5, 8.0), "total_mass": (2e3, 2.5e6)},
     valid=lambda v: math.exp(v["delta_v_kms"] * 1e3 / (3 * v["isp"] * G0))
     < 0.9 / v["structural_ratio"],
+    grading_notes=(
+        "Part (i) is graded by hand: with equal Isp and structural ratios the optimality "
+        "conditions give equal mass ratios. Part (ii) then needs only n and the stage masses built"
+        " from the payload up."
+    ),
+    misconceptions=(
+        "Builds the stack from the bottom and loses track of the payload.",
+        "Divides the total delta-v by Isp without g0.",
+        "Reports the mass without the payload.",
+    ),
 )
 def _e13_6_4(*, isp, structural_ratio, payload_mass, delta_v_kms):
     r = optimal_staging(delta_v_kms * 1e3, isp=[isp] * 3, structural_ratio=[structural_ratio] * 3,
@@ -1061,6 +1369,16 @@ def _p13_2_flight(payload_mass):
              rel_tol=0.0, abs_tol=3.0),
         Part("payload", "largest payload into the 300 km orbit", "kg", rel_tol=0.003),
     ),
+    grading_notes=(
+        "A flown problem: both numbers come from simulating the ascent with the stated engines, "
+        "not from the delta-v budget. The margin may be negative; check that its sign matches what"
+        " the student says in words."
+    ),
+    misconceptions=(
+        "Answers from Problem 13.2's budget instead of flying the vehicle.",
+        "Scales the thrusts with the payload although the engines are to be kept.",
+        "Reverses the sign of the margin.",
+    ),
 )
 def _eo_1():
     printed = PROBLEM_13_2.printed["payload mass [kg]"].value
@@ -1085,6 +1403,16 @@ def _eo_1():
         Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.005),
         Part("drag_loss", "drag loss", "m/s", rel_tol=0.02),
     ),
+    grading_notes=(
+        "The sizing must be run to convergence with the new liftoff thrust; a first pass from the "
+        "budget alone is not the answer. Look for the trade: a harder push cuts the gravity loss "
+        "and raises the drag loss."
+    ),
+    misconceptions=(
+        "Reports the liftoff mass of the budget's first pass, before the flights.",
+        "Expects every loss to fall with more thrust and reports the total loss as the drag loss.",
+        "Raises the thrust of every stage instead of the first only.",
+    ),
 )
 def _eo_2():
     final = _capstone_sizing(thrust_to_weight=(2.0, *TO_ORBIT_VEHICLE.thrust_to_weight[1:]))
@@ -1108,6 +1436,16 @@ def _eo_2():
         Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.003),
         Part("rotation_gain", "the earth's help, rotation gain", "m/s", rel_tol=0.01),
     ),
+    grading_notes=(
+        "Only the site changes. The rotation gain is the one of the flight to cutoff; the simple "
+        "estimate omega_E R_E cos(latitude) should be close, and is worth partial credit when it "
+        "falls outside the tolerance."
+    ),
+    misconceptions=(
+        "Takes the cosine of the latitude in radians when it is given in degrees.",
+        "Keeps the Kennedy latitude in the budget of the first pass.",
+        "Reports the payload gain instead of the liftoff mass.",
+    ),
 )
 def _eo_3():
     final = _capstone_sizing(launch_latitude_deg=KOUROU.latitude_deg)
@@ -1130,6 +1468,15 @@ def _eo_3():
     parts=(
         Part("liftoff_mass", "liftoff mass", "kg", rel_tol=0.005),
         Part("apogee_burn", "Delta-v of the burn at apogee", "m/s", rel_tol=0.02),
+    ),
+    grading_notes=(
+        "The higher orbit needs a larger budget and a longer coast; the sizing must be run again, "
+        "not scaled. The burn at apogee is the circularisation the flight leaves to the end."
+    ),
+    misconceptions=(
+        "Reuses the 300 km vehicle and adds a transfer burn on top.",
+        "Reports the total delta-v instead of the apogee burn alone.",
+        "Stops at the first sizing pass instead of the converged vehicle.",
     ),
 )
 def _eo_4():

@@ -186,6 +186,12 @@ class Exercise:
     valid : callable or None
         ``valid(values) -> bool``, the constraints between parameters that a
         drawn variant must meet (None: none).
+    grading_notes : str
+        For the instructor who grades by hand: what earns partial credit and what
+        to look for in the working (no numbers of any variant). Shown in the
+        instructor pack (:mod:`rocketlib.instructor_pack`), on no page of the book.
+    misconceptions : tuple of str
+        The usual wrong turns, one sentence each, for the same readers.
     """
 
     id: str
@@ -204,6 +210,8 @@ class Exercise:
     answer_range: Mapping[str, tuple[float, float]] = field(
         default_factory=lambda: MappingProxyType({}), repr=False, hash=False)
     valid: Callable[[dict], bool] | None = field(default=None, repr=False, compare=False)
+    grading_notes: str = field(default="", repr=False)
+    misconceptions: tuple[str, ...] = field(default=(), repr=False)
 
     @property
     def part_names(self) -> tuple[str, ...]:

@@ -99,7 +99,8 @@ def _answer_range(id, answer_range, parts, parameters):
 
 
 def exercise(id, *, section, title, question, parts, difficulty, kind, printed=None,
-             figure=None, parameters=(), answer_range=None, valid=None):
+             figure=None, parameters=(), answer_range=None, valid=None, grading_notes="",
+             misconceptions=()):
     """Register the decorated function as the solver of a new exercise.
 
     Parameters
@@ -136,6 +137,12 @@ def exercise(id, *, section, title, question, parts, difficulty, kind, printed=N
     valid : callable, optional
         ``valid(values) -> bool``: constraints between the parameters that a drawn
         variant must meet (a draw that fails is redrawn).
+    grading_notes : str, optional
+        For the instructor: what earns partial credit, what to look for in the
+        working; no number of any variant (the instructor pack prints it, the book
+        never does). Every exercise of the catalogue has them (a test says so).
+    misconceptions : sequence of str, optional
+        The usual wrong turns, one line each.
 
     Returns
     -------
@@ -171,6 +178,11 @@ def exercise(id, *, section, title, question, parts, difficulty, kind, printed=N
     for name, value in (("printed", printed), ("figure", figure)):
         if value is not None:
             _require_text(name, value)
+    if not isinstance(grading_notes, str):
+        raise ValueError(f"grading_notes of {id} must be a str, got {grading_notes!r}")
+    misconceptions = tuple(misconceptions)
+    for item in misconceptions:
+        _require_text(f"each of the misconceptions of {id}", item, one_line=True)
     parameters = tuple(parameters)
     if not all(isinstance(p, Parameter) for p in parameters):
         raise ValueError(f"parameters of {id} must be a sequence of Parameter, "
@@ -186,7 +198,8 @@ def exercise(id, *, section, title, question, parts, difficulty, kind, printed=N
     new = Exercise(id=id, section=section, title=title, question=question, parts=parts,
                    printed=printed, figure=figure, difficulty=difficulty, kind=kind,
                    parameters=parameters, template=template,
-                   answer_range=ranges, valid=valid)
+                   answer_range=ranges, valid=valid, grading_notes=grading_notes,
+                   misconceptions=misconceptions)
 
     def register(solver):
         if not callable(solver):

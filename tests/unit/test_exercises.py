@@ -689,6 +689,35 @@ def test_every_exercise_is_tagged_and_the_tags_follow_from_what_it_asks():
     assert EXERCISES["E13.2.1"].label == "Warm-up · calculation"
 
 
+def test_every_exercise_has_grading_notes_that_no_reader_sees():
+    # the instructor pack prints them; the book shows an exercise by its repr, str and
+    # Markdown (and glues its heading, question and self-check), so none of these may hold them
+    for ex in EXERCISES.values():
+        assert len(ex.grading_notes.split()) >= 12, ex.id
+        assert ex.misconceptions and all(len(m.split()) >= 4 for m in ex.misconceptions), ex.id
+        shown = (repr(ex), str(ex), ex._repr_markdown_(), ex.heading, ex.question,
+                 ex.self_check_markdown())
+        for text in (ex.grading_notes, *ex.misconceptions):
+            assert not any(text in page for page in shown), ex.id
+        # no number of any variant: a note that quoted one would be wrong for every other
+        numbers = {p.text(p.default) for p in ex.parameters if p.decimals or p.default >= 10}
+        assert not any(n in ex.grading_notes for n in numbers), ex.id
+
+
+def test_grading_notes_are_checked_at_registration():
+    from rocketlib.exercises import exercise
+
+    base = dict(section="13.4", title="t", question="q?", difficulty="standard",
+                kind="calculation", parts=(Part("x", "x", "m"),))
+    with pytest.raises(ValueError, match="grading_notes of X.5 must be a str, got 3"):
+        exercise("X.5", grading_notes=3, **base)
+    with pytest.raises(ValueError, match="each of the misconceptions of X.6 must be one line"):
+        exercise("X.6", misconceptions=("one\ntwo",), **base)
+    with pytest.raises(ValueError, match="each of the misconceptions of X.7 must be a non-empty"):
+        exercise("X.7", misconceptions=("",), **base)
+    assert not {"X.5", "X.6", "X.7"} & set(EXERCISES)
+
+
 def test_every_solver_returns_its_parts():
     from rocketlib.exercises.registry import solution
 
