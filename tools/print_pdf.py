@@ -66,6 +66,46 @@ return front.querySelectorAll('#jb-print-toc li').length;
 """
 
 
+# Page.printToPDF's options: A4, page numbers in the footer, the outline from the headings.
+A4 = {
+    "paperWidth": 8.27, "paperHeight": 11.69,  # A4 [in]
+    "marginTop": 0.7, "marginBottom": 0.7, "marginLeft": 0.7, "marginRight": 0.7,
+    "printBackground": True,
+    "displayHeaderFooter": True,
+    "headerTemplate": "<span></span>",
+    "footerTemplate": ('<div style="font-size:8px;width:100%;text-align:center;">'
+                       '<span class="pageNumber"></span></div>'),
+    "generateDocumentOutline": True,
+    "generateTaggedPDF": True,
+}
+
+
+def print_documents(documents):
+    """Print standalone HTML files (no server, no network) to PDFs, in one browser.
+
+    Parameters
+    ----------
+    documents : iterable of (path, path, bool)
+        (HTML file, PDF to write, whether the footer numbers the pages: a file of one-page
+        handouts has no use for it). The HTML brings its own styles; its CSS ``@page`` size
+        and margins win over A4's (``preferCSSPageSize``).
+    """
+    driver = chromium.start(window=(1280, 1000))
+    try:
+        driver.set_script_timeout(60)
+        for source, output, page_numbers in documents:
+            options = {**A4, "preferCSSPageSize": True, "displayHeaderFooter": page_numbers}
+            driver.get(Path(source).resolve().as_uri())
+            error = driver.execute_async_script(WAIT_UNTIL_RENDERED)
+            if error:
+                raise RuntimeError(f"{source} did not render: {error}")
+            pdf = driver.execute_cdp_cmd("Page.printToPDF", options)
+            Path(output).parent.mkdir(parents=True, exist_ok=True)
+            Path(output).write_bytes(base64.b64decode(pdf["data"]))
+    finally:
+        driver.quit()
+
+
 class QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
         pass
@@ -108,17 +148,7 @@ def print_pdf(html_dir, output, *, open_solutions, author, edition=""):
                                         datetime.date.today().strftime("%B %Y"))
         if not entries:
             raise RuntimeError("no table of contents found (#jb-print-toc)")
-        pdf = driver.execute_cdp_cmd("Page.printToPDF", {
-            "paperWidth": 8.27, "paperHeight": 11.69,  # A4 [in]
-            "marginTop": 0.7, "marginBottom": 0.7, "marginLeft": 0.7, "marginRight": 0.7,
-            "printBackground": True,
-            "displayHeaderFooter": True,
-            "headerTemplate": "<span></span>",
-            "footerTemplate": ('<div style="font-size:8px;width:100%;text-align:center;">'
-                               '<span class="pageNumber"></span></div>'),
-            "generateDocumentOutline": True,
-            "generateTaggedPDF": True,
-        })
+        pdf = driver.execute_cdp_cmd("Page.printToPDF", A4)
     finally:
         driver.quit()
         httpd.shutdown()
