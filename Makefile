@@ -26,7 +26,7 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
 	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser live-runtime test-pages serve-student pdf \
-	pdf-student test-pdf FORCE
+	pdf-student test-pdf instructor-pack FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
 # --require-hashes --no-deps: the lock is the complete closure, markers for every platform, and
@@ -177,6 +177,16 @@ pdf-student: $(STAMP)
 	$(BIN)/python tools/student_edition.py _build/singlehtml-student --builder singlehtml
 	$(BIN)/python tools/print_pdf.py _build/singlehtml-student \
 		$(PDF)/rocket-vehicle-dynamics-student.pdf --edition "Student edition"
+
+# The instructor pack of a course (tools/instructor_pack.py): a per-student answer key, the
+# variant sheets (a page per student) and the grading notes, printed by headless Chromium. The
+# key comes from the course file's key source, as for `python -m rocketlib.grade`.
+PACK := _build/instructor-pack
+instructor-pack: $(STAMP)
+ifeq ($(and $(ROSTER),$(COURSE)),)
+	$(error usage: make instructor-pack ROSTER=roster.csv COURSE=course.toml)
+endif
+	$(BIN)/python tools/instructor_pack.py --course $(COURSE) --roster $(ROSTER) -o $(PACK)
 
 # Slower than `make test` (two more builds and two prints): run before a release.
 test-pdf: pdf pdf-student
