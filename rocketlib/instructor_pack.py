@@ -9,7 +9,8 @@ against), and this module writes
 * :func:`answer_key`: a row per student and part, with the seed, the student's exact answer
   (the library's solution of their variant, in the part's SI unit) and the range
   :func:`~rocketlib.exercises.check` accepts;
-* :func:`variant_sheets_html`: one page per student with their statements, to print
+* :func:`variant_sheets_html`: each student's statements from a new page (one page for a
+  short course), to print
   (``make instructor-pack`` prints it to PDF with headless Chromium, tools/instructor_pack.py);
 * :func:`grading_notes_html`: the grading notes and usual misconceptions of each assessed
   exercise (:attr:`~rocketlib.exercises.Exercise.grading_notes`), which no student page shows.
@@ -200,7 +201,7 @@ def _document(title, body):
 
 def variant_sheets_html(*, course: Course, students: Mapping[str, Student], key: str,
                         book_version: str) -> str:
-    """The variant sheets: one page per student with their statements, as an HTML document.
+    """The variant sheets: each student's statements on pages of their own, as an HTML document.
 
     Each sheet is headed by the course's name, the student's name and id and the book's
     version, and gives every assessed exercise's statement with the student's own numbers

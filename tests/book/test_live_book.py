@@ -288,10 +288,23 @@ def test_strip_assessed_leaves_a_stub_for_each_assessed_solver_and_the_rest_as_i
             assert body == [f"raise GradedByInstructor({exercise_id!r})"], body
             assert (after[exercise_id].args.kwonlyargs == []) == (
                 before[exercise_id].args.kwonlyargs == [])  # the signature kept
+            # the instructor's notes are left out; every other field of the exercise stays
+            (deco_before,), (deco_after,) = (before[exercise_id].decorator_list,
+                                             after[exercise_id].decorator_list)
+            assert {k.arg for k in deco_before.keywords} - {k.arg for k in deco_after.keywords} \
+                == {"grading_notes", "misconceptions"}
+            assert ([ast.dump(k) for k in deco_after.keywords]
+                    == [ast.dump(k) for k in deco_before.keywords
+                        if k.arg not in ("grading_notes", "misconceptions")])
         else:
             assert ast.dump(after[exercise_id]) == ast.dump(before[exercise_id]), exercise_id
     assert "payload_for_delta_v(dv, PROBLEM_13_2.stages)" in source
     assert "payload_for_delta_v(dv, PROBLEM_13_2.stages)" not in stripped
+    from rocketlib.exercises import EXERCISES
+
+    assert EXERCISES["P13.3"].grading_notes[:60] in source  # the first line of its literal
+    assert EXERCISES["P13.3"].grading_notes[:60] not in stripped
+    assert EXERCISES["P13.4"].grading_notes[:60] in stripped  # practice: as it was
     with pytest.raises(ValueError, match=r"does not define: \['E99.1'\]"):
         runtime.strip_assessed(source, ("E99.1",))
 
@@ -318,6 +331,9 @@ print(check("E13.4.5", 2000.0))
 print(check("E13.4.5", (2.0, "s")))
 print(check("P13.3", (2.5, "t")))
 print(check("E13.2.2", (7.76, "km/s")))
+from rocketlib.exercises import EXERCISES
+assert not EXERCISES["P13.3"].grading_notes and not EXERCISES["P13.3"].misconceptions
+assert EXERCISES["E13.2.2"].grading_notes  # a practice exercise keeps its notes
 """
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                           cwd=tmp_path, timeout=120)

@@ -284,14 +284,21 @@ def rocketlib_wheel_name() -> str:
 CATALOGUE = Path("rocketlib") / "exercises" / "catalogue.py"
 
 
+INSTRUCTOR_ONLY = ("grading_notes", "misconceptions")
+"""The keywords of ``@exercise`` that a course's student edition leaves out for an assessed
+exercise (:func:`strip_assessed`)."""
+
+
 def strip_assessed(source: str, assessed) -> str:
     """``catalogue.py``'s source with the solver of each exercise in ``assessed`` a stub.
 
     A student edition built for a course ships no answer to an assessed exercise: each
     ``@exercise("ID", ...)`` solver whose id is in ``assessed`` keeps its signature and its
     registration (statement, parts, variants), and its body becomes ``raise
-    GradedByInstructor(...)``, so ``check()`` judges form and units only. Every other line
-    is kept as it is. An id that is not there is an error, not a silent no-op.
+    GradedByInstructor(...)``, so ``check()`` judges form and units only. Their grading notes
+    and misconceptions (the decorator's ``grading_notes=`` and ``misconceptions=``, for the
+    instructor pack) go too: they say how the answer is reached and how it is graded. Every
+    other line is kept as it is. An id that is not there is an error, not a silent no-op.
     """
     tree = ast.parse(source)
     lines = source.splitlines(keepends=True)
@@ -303,15 +310,28 @@ def strip_assessed(source: str, assessed) -> str:
             if (isinstance(deco, ast.Call) and getattr(deco.func, "id", None) == "exercise"
                     and deco.args and isinstance(deco.args[0], ast.Constant)
                     and deco.args[0].value in assessed):
-                found[deco.args[0].value] = node
+                found[deco.args[0].value] = (node, deco)
     missing = sorted(set(assessed) - set(found))
     if missing:
         raise ValueError(f"assessed names exercises the catalogue does not define: {missing}")
-    for exercise_id, node in sorted(found.items(), key=lambda item: -item[1].lineno):
+    edits = []  # (first line, line after the last, the lines in their place), 0-based
+    for exercise_id, (node, deco) in found.items():
         first, last = node.body[0].lineno - 1, node.end_lineno
         if isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant):
             first = node.body[0].end_lineno  # keep a docstring
-        lines[first:last] = [f"    raise GradedByInstructor({exercise_id!r})  # assessed\n"]
+        stub = f"    raise GradedByInstructor({exercise_id!r})  # assessed\n"
+        edits.append((first, last, [stub]))
+        for keyword in deco.keywords:
+            if keyword.arg in INSTRUCTOR_ONLY:
+                start, end = keyword.lineno - 1, keyword.end_lineno
+                before = lines[start].encode()[:keyword.col_offset]
+                after = lines[end - 1].encode()[keyword.end_col_offset:]
+                if before.strip() or after.strip() not in (b"", b","):
+                    raise ValueError(f"{keyword.arg} of {exercise_id} must have lines of its "
+                                     f"own in the catalogue (to be left out of the edition)")
+                edits.append((start, end, []))
+    for first, last, new in sorted(edits, reverse=True):
+        lines[first:last] = new
     text = "".join(lines)
     return text.replace("from rocketlib.exercises.registry import exercise\n",
                         "from rocketlib.exercises.registry import GradedByInstructor, exercise\n",
