@@ -178,6 +178,7 @@ header p { margin: 0; }
 .parts li { margin: 0 0 6pt; break-inside: avoid; }
 .blank { display: inline-block; min-width: 10em; border-bottom: 0.6pt solid #000; }
 .label { color: #333; font-style: italic; }
+.who { float: right; margin-left: 1em; font-weight: normal; font-size: 9pt; color: #333; }
 .misconceptions li { margin: 2pt 0; }
 """
 
@@ -239,8 +240,11 @@ def variant_sheets_html(*, course: Course, students: Mapping[str, Student], key:
             parts = "".join(f'<li>{html.escape(p.quantity)}{html.escape(_unit_text(p))}: '
                             f'<span class="blank"></span></li>' for p in ex.parts)
             many = " many" if len(ex.parts) > 3 else ""
-            items.append(f'<section class="exercise"><h2>{html.escape(ex.id)}: '
-                         f"{html.escape(ex.title)}</h2>{_paragraphs(ex.statement(seed))}"
+            # the student's id beside each exercise: a sheet of several pages stays theirs
+            items.append(f'<section class="exercise"><h2><span class="who">'
+                         f"{html.escape(student.student_id)}</span>{html.escape(ex.id)}: "
+                         f"{html.escape(ex.title)}</h2>"
+                         f"{_paragraphs(ex.statement(seed))}"
                          f'<ul class="parts{many}">{parts}</ul></section>')
         sheets.append(f'<article class="sheet"><header><h1>{html.escape(course.name)}</h1>'
                       f"<p><strong>{html.escape(who)}</strong></p>"
