@@ -24,8 +24,16 @@ column per part, the total), ``canvas.csv`` (Canvas's gradebook import: Student,
 User ID, Section, the assignment), ``gradescope/<student_id>.json`` (Gradescope's
 ``results.json`` format), ``feedback/<student_id>.txt`` and ``summary.csv``.
 
-Not yet: grading notebooks (each in its own limited subprocess); see the README, "Teaching
-with it".
+Notebooks (``*.ipynb``, e.g. a downloaded ``exercises_13_4.ipynb`` with the student's
+``check(...)`` calls filled in) are graded too. Whose a notebook is comes from where it lies,
+never from its content: ``<student_id>.ipynb``, or any notebook in a folder named
+``<student_id>`` (``--student``: every notebook is that student's). Each runs in its own
+limited subprocess (:mod:`rocketlib.grade_notebooks`: time, memory, output, files, network),
+which records only the arguments of its check() calls; this process grades them against the
+student's variant, pooled with the student's answer file, the last answer to a part
+counting. A notebook that runs out of time or memory, prints too much, raises, or is no
+notebook at all is reported in ``summary.csv`` (and its reason, in the grader's own words,
+in the student's feedback); the calls it made before it stopped are graded.
 """
 
 from __future__ import annotations
@@ -38,12 +46,14 @@ import os
 import sys
 import tomllib
 from collections.abc import Iterable, Mapping
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from importlib.metadata import version
 from pathlib import Path
 from types import MappingProxyType
 
-from rocketlib.exercises import EXERCISES, check, seed_for
+from rocketlib.exercises import EXERCISES, UNITS, check, seed_for
+from rocketlib.grade_notebooks import Limits, answers_of, code_cells, run_notebook
 
 __all__ = ["FORMAT", "Course", "Gradebook", "grade_class", "main", "read_roster",
            "write_outputs"]
@@ -175,15 +185,20 @@ class Gradebook:
 
 
 def _problem(answer, student_id, course, key):
-    """Why one answer of a file is not graded, or None."""
+    """Why one answer is not graded, or None; in words that repeat no text of the answer's
+    but a known exercise id or part name (a notebook's answers come from untrusted code)."""
     exercise, part = answer.get("exercise"), answer.get("part")
     if exercise not in course.assessed:
-        return f"{exercise!r} is not an assessed exercise"
+        return (f"{exercise} is not an assessed exercise" if exercise in EXERCISES
+                else "an answer to no exercise of the book")
     if part not in {p.name for p in EXERCISES[exercise].parts}:
-        return f"{exercise} has no part {part!r}"
+        return f"{exercise}: a part it does not have"
     value = answer.get("value")
     if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
-        return f"{exercise}/{part}: the value must be a finite number, got {value!r}"
+        return f"{exercise}/{part}: the value must be a finite number"
+    unit = answer.get("unit")
+    if unit is not None and unit not in UNITS:
+        return f"{exercise}/{part}: a unit check() does not know"
     if answer.get("seed") != seed_for(course_key=key, student_id=student_id, exercise_id=exercise):
         return f"{exercise}/{part}: the seed is not this student's (another student's numbers?)"
     return None
@@ -202,14 +217,64 @@ def _read(path):
     return data["student_id"].strip(), data.get("book_version"), data["answers"]
 
 
+def _notebook_student(path, students, student):
+    """Whose notebook: ``student`` if given, else its name's or its folder's student id."""
+    if student is not None:
+        return student if student in students else None
+    return next((c for c in (path.stem, path.parent.name) if c in students), None)
+
+
+def _run_notebooks(paths, *, course, limits, jobs):
+    """Path -> its NotebookRun, or why it did not run; ``jobs`` at a time."""
+
+    def run(path):
+        try:
+            return run_notebook(code_cells(path), assessed=course.assessed, limits=limits)
+        except (OSError, ValueError) as error:
+            return str(error)
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:  # each waits on its own subprocess
+        return dict(zip(paths, pool.map(run, paths), strict=True))
+
+
+def _grade(student_id, answers, course, key):
+    """(points, feedback lines, problems) of one student's valid answers, the last one of
+    each part counting."""
+    latest = {(a["exercise"], a["part"]): a for a in answers}
+    points, lines, problems = {}, [], []
+    for exercise in course.assessed:
+        given = {part: (float(a["value"]), a.get("unit") or None)
+                 for (e, part), a in latest.items() if e == exercise}
+        seed = seed_for(course_key=key, student_id=student_id, exercise_id=exercise)
+        verdicts = {}
+        if given:
+            try:
+                verdicts = {p.part: p for p in check(exercise, given, seed=seed).parts}
+            except ValueError as error:
+                problems.append(f"{exercise}: {error}")
+        for part in EXERCISES[exercise].parts:
+            verdict = verdicts.get(part.name)
+            points[(exercise, part.name)] = int(bool(verdict and verdict.correct))
+            lines.append(f"{exercise}/{part.name}: "
+                         + (verdict.message if verdict else "no answer"))
+    return points, lines, problems
+
+
 def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Student], key: str,
-                book_version: str) -> Gradebook:
-    """Grade every answer file of ``paths``; a bad one is reported, never fatal.
+                book_version: str, limits: Limits | None = None,
+                student: str | None = None, jobs: int = 1) -> Gradebook:
+    """Grade every answer file and notebook of ``paths``; a bad one is reported, never fatal.
+
+    A student's answers are pooled from their answer file (one) and their notebooks (any
+    number, e.g. one per exercise page): the answer file's by time, then each notebook's
+    check() calls in the order they ran, notebooks in the order of their paths; of several
+    answers to a part, the last counts. A notebook's check() call without a seed is graded
+    against the student's own variant; one with another seed is refused, as in a file.
 
     Parameters
     ----------
     paths : iterable of path
-        The answer files (``*.json``).
+        The answer files (``*.json``) and notebooks (``*.ipynb``).
     course : Course
         The assessed exercises.
     students : mapping
@@ -217,7 +282,17 @@ def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Stude
     key : str
         The course key.
     book_version : str
-        The version of the book the class used; a file of another version is refused.
+        The version of the book the class used; an answer file of another version is
+        refused (a notebook states none).
+    limits : Limits, optional
+        The limits of each notebook's run (:mod:`rocketlib.grade_notebooks`); default
+        ``Limits()``.
+    student : str, optional
+        Every notebook is this student's, whatever its name (one student's submission, as
+        Gradescope hands it in); default: a notebook ``<student_id>.ipynb``, or any
+        notebook in a folder named ``<student_id>``.
+    jobs : int
+        How many notebooks run at a time (each within ``limits``: mind the memory).
 
     Returns
     -------
@@ -230,58 +305,76 @@ def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Stude
     >>> book.files
     ()
     """
-    points_of, feedback_of, files = {}, {}, []
-    seen = {}
-    for path in sorted(Path(p) for p in paths):
-        try:
-            student_id, version, answers = _read(path)
-        except (OSError, ValueError) as error:
-            files.append((str(path), "", "refused", str(error)))
-            continue
-        if student_id not in students:
-            files.append((str(path), student_id, "refused", "not on the roster"))
-            continue
-        if student_id in seen:
-            files.append((str(path), student_id, "refused",
-                               f"a second file of this student (graded: {seen[student_id]})"))
-            continue
-        if version != book_version:
-            files.append((str(path), student_id, "refused",
-                               f"book version {version!r}, not {book_version!r}"))
-            continue
-        seen[student_id] = str(path)
-        latest = {}  # (exercise, part) -> the answer given last
-        problems = []
-        for answer in answers:
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise ValueError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    paths = sorted(Path(p) for p in paths)
+    runs = _run_notebooks([p for p in paths if p.suffix == ".ipynb"
+                           and _notebook_student(p, students, student) is not None],
+                          course=course, limits=limits or Limits(), jobs=jobs)
+    files, seen = [], {}
+    answers_of_file = {}  # student id -> {"json": [...], "notebooks": [...]}
+    problems_of, notes_of = {}, {}
+    for path in paths:
+        if path.suffix == ".ipynb":
+            student_id = _notebook_student(path, students, student)
+            if student_id is None:
+                files.append((str(path), "", "refused", "not on the roster (name it "
+                              "<student_id>.ipynb, or put it in a folder <student_id>/)"))
+                continue
+            run = runs[path]
+            if isinstance(run, str):
+                files.append((str(path), student_id, "refused", run))
+                continue
+            own, problems = answers_of(run, exercises=EXERCISES)
+            for answer in own:  # no seed: the student's own variant
+                answer.setdefault("seed", seed_for(course_key=key, student_id=student_id,
+                                                   exercise_id=answer["exercise"]))
+            detail, notes = run.report(path.name)
+            kind = "notebooks"
+        else:
+            try:
+                student_id, version, own = _read(path)
+            except (OSError, ValueError) as error:
+                files.append((str(path), "", "refused", str(error)))
+                continue
+            if student_id not in students:
+                files.append((str(path), student_id, "refused", "not on the roster"))
+                continue
+            if student_id in seen:
+                files.append((str(path), student_id, "refused",
+                              f"a second file of this student (graded: {seen[student_id]})"))
+                continue
+            if version != book_version:
+                files.append((str(path), student_id, "refused",
+                              f"book version {version!r}, not {book_version!r}"))
+                continue
+            seen[student_id] = str(path)
+            own = sorted(own, key=lambda a: str(a.get("time", "")) if isinstance(a, dict)
+                         else "")
+            detail, notes, problems, kind = "", [], [], "json"
+        valid = []
+        for answer in own:
             reason = (_problem(answer, student_id, course, key) if isinstance(answer, dict)
-                      else f"not an answer: {answer!r}")
+                      else "not an answer")
             if reason:
                 problems.append(reason)
-                continue
-            slot = (answer["exercise"], answer["part"])
-            when = str(answer.get("time", ""))
-            if slot not in latest or when >= str(latest[slot].get("time", "")):
-                latest[slot] = answer
-        points, lines = {}, []
-        for exercise in course.assessed:
-            given = {part: (float(a["value"]), a.get("unit") or None)
-                     for (e, part), a in latest.items() if e == exercise}
-            seed = seed_for(course_key=key, student_id=student_id, exercise_id=exercise)
-            verdicts = {}
-            if given:
-                try:
-                    verdicts = {p.part: p for p in check(exercise, given, seed=seed).parts}
-                except ValueError as error:  # e.g. a unit the checker does not know
-                    problems.append(f"{exercise}: {error}")
-            for part in EXERCISES[exercise].parts:
-                verdict = verdicts.get(part.name)
-                points[(exercise, part.name)] = int(bool(verdict and verdict.correct))
-                lines.append(f"{exercise}/{part.name}: "
-                             + (verdict.message if verdict else "no answer"))
-        points_of[student_id] = points
-        feedback_of[student_id] = lines + [f"not graded: {p}" for p in problems]
+            else:
+                valid.append(answer)
+        pooled = answers_of_file.setdefault(student_id, {"json": [], "notebooks": []})
+        pooled[kind].extend(valid)
+        problems_of.setdefault(student_id, []).extend(problems)
+        notes_of.setdefault(student_id, []).extend(notes)
+        count = f"{len(problems)} answer(s) not graded" if problems else ""
         files.append((str(path), student_id, "graded",
-                           f"{len(problems)} answer(s) not graded" if problems else ""))
+                      "; ".join(d for d in (detail, count) if d)))
+    points_of, feedback_of = {}, {}
+    for student_id, pooled in answers_of_file.items():
+        points, lines, problems = _grade(student_id, pooled["json"] + pooled["notebooks"],
+                                         course, key)
+        points_of[student_id] = points
+        feedback_of[student_id] = (lines + notes_of[student_id]
+                                   + [f"not graded: {p}" for p in problems_of[student_id]
+                                      + problems])
     return Gradebook(course=course, students=MappingProxyType(dict(students)),
                      points=MappingProxyType(points_of), feedback=MappingProxyType(feedback_of),
                      files=tuple(files))
@@ -328,6 +421,14 @@ EPILOG = """examples:
   export ROCKETLIB_COURSE_KEY=...   # the course key, never in the repository
   python -m rocketlib.grade --course course.toml --roster roster.csv submissions/ -o grades/
   python -m rocketlib.grade --course course.toml --roster roster.csv a.json b.json -o grades/
+  python -m rocketlib.grade --course course.toml --roster roster.csv notebooks/ \\
+      --time-limit 120 --memory-limit 4096 -o grades/
+
+inputs: answer files (*.json: the student id is inside), notebooks (*.ipynb: the student
+id is the file's name, s1234567.ipynb, or its folder's, s1234567/exercises_13_4.ipynb),
+or folders of them. Each notebook runs in its own limited subprocess (time, memory,
+output; no network where unshare works; files only in a temporary folder where the kernel
+has Landlock) and only its check() calls are graded, by this process.
 
 course.toml:
   [course]
@@ -335,6 +436,18 @@ course.toml:
   assessed = ["P13.3", "E13.4.1", "E13.5.2"]
   key_env = "ROCKETLIB_COURSE_KEY"   # or: key_file = "~/teaching/ae4301.key"
 """
+
+
+def _inputs(paths):
+    """The answer files and notebooks of ``paths``, folders searched (checkpoints skipped)."""
+    for path in paths:
+        if not path.is_dir():
+            yield path
+            continue
+        for found in sorted(path.rglob("*")):
+            if found.suffix in (".json", ".ipynb") and found.is_file() \
+                    and ".ipynb_checkpoints" not in found.parts:
+                yield found
 
 
 def main(argv=None):
@@ -345,7 +458,7 @@ def main(argv=None):
         description="Grade the answer files a class downloaded from the book, each student "
                     "against their own numbers (their variant, from the course key).")
     parser.add_argument("submissions", nargs="+", type=Path,
-                        help="answer files (*.json), or folders of them")
+                        help="answer files (*.json), notebooks (*.ipynb), or folders of them")
     parser.add_argument("--course", type=Path, required=True, help="the course.toml")
     parser.add_argument("--roster", type=Path, required=True,
                         help="CSV with student_id and name (sis_id, section optional)")
@@ -353,17 +466,33 @@ def main(argv=None):
                         help="the book version the class used (default: this rocketlib's)")
     parser.add_argument("-o", "--output", type=Path, default=Path("grades"),
                         help="the folder for the outputs (default: grades/)")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="notebooks run at a time (default 1; each within the limits)")
+    parser.add_argument("--student", default=None,
+                        help="every notebook is this student's, whatever its name (one "
+                             "student's submission, as Gradescope hands it in)")
+    parser.add_argument("--time-limit", type=float, default=Limits.time, metavar="SECONDS",
+                        help=f"wall-clock time of each notebook (default {Limits.time:g})")
+    parser.add_argument("--memory-limit", type=float, default=Limits.memory / 2**20,
+                        metavar="MiB", help="address space of each notebook "
+                                            f"(default {Limits.memory // 2**20})")
+    parser.add_argument("--output-limit", type=float, default=Limits.output / 2**10,
+                        metavar="KiB", help="what each notebook may print "
+                                            f"(default {Limits.output // 2**10})")
     args = parser.parse_args(argv)
     try:
         course = Course.from_toml(args.course)
         key = course.key()
         students = read_roster(args.roster)
+        if args.jobs < 1:
+            raise ValueError(f"--jobs must be at least 1, got {args.jobs}")
+        limits = Limits(time=args.time_limit, memory=int(args.memory_limit * 2**20),
+                        output=int(args.output_limit * 2**10))
     except (OSError, ValueError) as error:
         parser.exit(2, f"rocketlib.grade: {error}\n")
-    paths = [p for s in args.submissions for p in (sorted(s.rglob("*.json")) if s.is_dir()
-                                                    else [s])]
-    book = grade_class(paths, course=course, students=students, key=key,
-                       book_version=args.book_version or version("rocketlib"))
+    book = grade_class(list(_inputs(args.submissions)), course=course, students=students,
+                       key=key, book_version=args.book_version or version("rocketlib"),
+                       limits=limits, student=args.student, jobs=args.jobs)
     write_outputs(book, args.output)
     refused = sum(1 for f in book.files if f[2] == "refused")
     print(f"{len(book.files)} file(s): {len(book.files) - refused} graded, {refused} refused "

@@ -29,7 +29,7 @@ LAYERS = {
     # what the reader sees: figures, explorers, exercises, the book's helpers
     "presentation": ("figures", "widgets", "exercises", "book"),
     # the instructor's grader, on top of the exercises: nothing of rocketlib imports it
-    "classroom": ("grade",),
+    "classroom": ("grade_notebooks", "grade"),
 }
 ORDER = tuple(name for modules in LAYERS.values() for name in modules)
 RANK = {name: rank for rank, name in enumerate(ORDER)}
