@@ -26,7 +26,7 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
 	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser live-runtime test-pages serve-student pdf \
-	pdf-student test-pdf FORCE
+	pdf-student test-pdf gradescope FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
 # --require-hashes --no-deps: the lock is the complete closure, markers for every platform, and
@@ -82,6 +82,17 @@ $(STUDENT_STAMP): $(BOOK_STAMP) $(if $(COURSE),FORCE)
 	rm -f $(STUDENT_STAMP)
 	$(BIN)/python tools/student_edition.py $(STUDENT_HTML) $(if $(COURSE),--course $(COURSE))
 	$(if $(COURSE),,touch $@)
+
+# `make gradescope COURSE=course.toml`: Gradescope's autograder for the course
+# (tools/gradescope.py), _build/gradescope/autograder.zip: setup.sh, run_autograder, rocketlib
+# and the course file, and the course key read from where course.toml says (never from the
+# repository): the zip is for Gradescope only. It always rebuilds.
+gradescope: $(STAMP)
+ifeq ($(COURSE),)
+	@echo "make gradescope needs the course file: make gradescope COURSE=course.toml"; exit 2
+else
+	$(BIN)/python tools/gradescope.py --course $(COURSE) -o _build/gradescope/autograder.zip
+endif
 
 # In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
 test: $(STAMP) lint prose unit nbval check-book check-student browser
