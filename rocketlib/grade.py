@@ -423,6 +423,7 @@ EPILOG = """examples:
   python -m rocketlib.grade --course course.toml --roster roster.csv a.json b.json -o grades/
   python -m rocketlib.grade --course course.toml --roster roster.csv notebooks/ \\
       --time-limit 120 --memory-limit 4096 -o grades/
+  make gradescope COURSE=course.toml   # the same grader as a Gradescope autograder zip
 
 inputs: answer files (*.json: the student id is inside), notebooks (*.ipynb: the student
 id is the file's name, s1234567.ipynb, or its folder's, s1234567/exercises_13_4.ipynb),
@@ -455,7 +456,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(
         prog="python -m rocketlib.grade", epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Grade the answer files a class downloaded from the book, each student "
+        description="Grade the answer files and notebooks a class handed in, each student "
                     "against their own numbers (their variant, from the course key).")
     parser.add_argument("submissions", nargs="+", type=Path,
                         help="answer files (*.json), notebooks (*.ipynb), or folders of them")

@@ -183,7 +183,18 @@ def test_the_command_line_without_a_key(tmp_path, monkeypatch, capsys):
 def test_help_shows_examples(capsys):
     with pytest.raises(SystemExit):
         grade.main(["--help"])
-    assert "python -m rocketlib.grade --course course.toml" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "python -m rocketlib.grade --course course.toml" in out
+    assert "s1234567/exercises_13_4.ipynb" in out and "make gradescope" in out
+
+
+def test_folders_give_their_answer_files_and_notebooks_not_checkpoints(tmp_path):
+    for name in ("s01.json", "s02.ipynb", "s03/exercises_13_4.ipynb", "notes.txt",
+                 "s02/.ipynb_checkpoints/s02-checkpoint.ipynb"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("{}")
+    found = [p.relative_to(tmp_path).as_posix() for p in grade._inputs([tmp_path])]
+    assert found == ["s01.json", "s02.ipynb", "s03/exercises_13_4.ipynb"]
 
 
 @pytest.mark.parametrize("bad, message", [
