@@ -126,7 +126,8 @@ class NotebookRun:
         ``(cell number, exception type, message)`` of each cell that raised, as the child
         reported them (untrusted text: for the instructor's summary, not for feedback).
     unconfined : tuple of str
-        The limits this machine could not set (``"network"``, ``"files"``), for the summary.
+        The limits this machine could not set (``"network"``, ``"files"``, an rlimit by
+        name), for the summary.
     """
 
     calls: tuple
@@ -233,22 +234,16 @@ def _user_processes():
     return count
 
 
-def _limiter(limits):
-    """The preexec function setting the child's rlimits (between fork and exec)."""
-    import resource
-
+def _rlimits(limits):
+    """The child's rlimits, name -> (soft, hard), which it sets on itself before it reads the
+    cells (set by the child, not in a preexec function: the grader may run threads)."""
     cpu = math.ceil(limits.time) + 1
+    rlimits = {"RLIMIT_AS": (limits.memory,) * 2, "RLIMIT_CPU": (cpu, cpu + 1),
+               "RLIMIT_FSIZE": (limits.file_size,) * 2, "RLIMIT_CORE": (0, 0)}
     nproc = None if os.getuid() == 0 else _user_processes()
-
-    def limit():
-        resource.setrlimit(resource.RLIMIT_AS, (limits.memory, limits.memory))
-        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
-        resource.setrlimit(resource.RLIMIT_FSIZE, (limits.file_size, limits.file_size))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-        if nproc is not None:
-            resource.setrlimit(resource.RLIMIT_NPROC, (nproc + limits.processes,) * 2)
-
-    return limit
+    if nproc is not None:
+        rlimits["RLIMIT_NPROC"] = (nproc + limits.processes,) * 2
+    return rlimits
 
 
 def _why(returncode, done):
@@ -291,7 +286,8 @@ def run_notebook(cells, *, assessed=(), limits=Limits()):
         work = Path(temporary, "work")
         work.mkdir()
         inputs = Path(temporary, "cells.json")
-        inputs.write_text(json.dumps({"cells": list(cells), "assessed": list(assessed)}))
+        inputs.write_text(json.dumps({"cells": list(cells), "assessed": list(assessed),
+                                      "rlimits": _rlimits(limits)}))
         env = {"PATH": os.defpath, "HOME": str(work), "TMPDIR": str(work), "LC_ALL": "C.UTF-8",
                "MPLBACKEND": "Agg", "MPLCONFIGDIR": str(work / ".matplotlib"),
                "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
@@ -301,8 +297,7 @@ def run_notebook(cells, *, assessed=(), limits=Limits()):
             process = subprocess.Popen(
                 [*(_UNSHARE if not unconfined else ()), *command], cwd=work, env=env,
                 stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                pass_fds=(record.fileno(),), start_new_session=True,
-                preexec_fn=_limiter(limits))
+                pass_fds=(record.fileno(),), start_new_session=True)
             stopped = _watch(process, limits)
             record.seek(0)
             lines = record.read(limits.output + 1).splitlines()
@@ -317,6 +312,9 @@ def run_notebook(cells, *, assessed=(), limits=Limits()):
     done = any(e.get("event") == "done" for e in events)
     if not any(e.get("event") == "landlock" and e.get("abi") for e in events):
         unconfined += ("files",)
+    unconfined += tuple(f"{e.get('name')}" for e in events if e.get("event") == "unlimited"
+                        and e.get("name") in ("RLIMIT_AS", "RLIMIT_CPU", "RLIMIT_FSIZE",
+                                              "RLIMIT_NPROC"))
     return NotebookRun(
         calls=tuple(e for e in events if e.get("event") == "check"),
         cells=sum(1 for e in events if e.get("event") == "cell"),
@@ -519,7 +517,14 @@ def _child(root, inputs, record_fd):
     def record(**event):
         out.write(json.dumps(event) + "\n")
 
+    import resource
+
     data = json.loads(Path(inputs).read_text(encoding="utf-8"))
+    for name, (soft, hard) in data["rlimits"].items():
+        try:
+            resource.setrlimit(getattr(resource, name), (soft, hard))
+        except (AttributeError, ValueError, OSError):  # e.g. RLIMIT_AS on macOS
+            record(event="unlimited", name=name)
     sys.path.insert(0, root)
     import numpy  # noqa: F401  (loaded before the confinement, like rocketlib)
 
