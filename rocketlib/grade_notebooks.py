@@ -55,10 +55,8 @@ import builtins
 import json
 import math
 import os
-import selectors
 import shutil
 import signal
-import subprocess
 import sys
 import tempfile
 import time
@@ -208,6 +206,8 @@ def python_source(cell):
 @cache
 def _unshare_works():
     """Whether ``unshare -rn --pid --fork --kill-child`` runs here (asked once)."""
+    import subprocess
+
     if not sys.platform.startswith("linux") or shutil.which("unshare") is None:
         return False
     try:
@@ -280,6 +280,8 @@ def run_notebook(cells, *, assessed=(), limits=Limits()):
     """
     if not sys.platform.startswith(("linux", "darwin")):
         raise ValueError(f"notebooks are graded on Linux or macOS only, not on {sys.platform}")
+    import subprocess  # here, not at the top: grade (and so this module) loads under Pyodide
+
     root = Path(__file__).resolve().parents[1]  # the rocketlib this grader is, for the child
     unconfined = () if _unshare_works() else ("network",)
     with tempfile.TemporaryDirectory(prefix="rocketlib-notebook-") as temporary:
@@ -326,6 +328,9 @@ def run_notebook(cells, *, assessed=(), limits=Limits()):
 
 def _watch(process, limits):
     """Read the child's output until it ends; stop it at the time or output limit."""
+    import selectors
+    import subprocess
+
     deadline = time.monotonic() + limits.time
     read = 0
     stopped = ""

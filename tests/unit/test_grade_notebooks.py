@@ -9,7 +9,6 @@ The limits are small (a few seconds, 768 MiB) to keep the run short.
 """
 
 import csv
-import ctypes
 import json
 import shutil
 import socket
@@ -36,6 +35,8 @@ HEAD = "from rocketlib.exercises import check\nimport numpy as np\n"
 
 def landlock_abi():
     """The kernel's Landlock version, asked directly (0: none): where the confinement is due."""
+    import ctypes
+
     libc = ctypes.CDLL(None, use_errno=True)
     libc.syscall.restype = ctypes.c_long
     return max(libc.syscall(444, None, ctypes.c_size_t(0), ctypes.c_uint32(1)), 0)
