@@ -188,16 +188,17 @@ def _problem(answer, student_id, course, key):
     """Why one answer is not graded, or None; in words that repeat no text of the answer's
     but a known exercise id or part name (a notebook's answers come from untrusted code)."""
     exercise, part = answer.get("exercise"), answer.get("part")
+    if not isinstance(exercise, str) or exercise not in EXERCISES:
+        return "an answer to no exercise of the book"
     if exercise not in course.assessed:
-        return (f"{exercise} is not an assessed exercise" if exercise in EXERCISES
-                else "an answer to no exercise of the book")
-    if part not in {p.name for p in EXERCISES[exercise].parts}:
+        return f"{exercise} is not an assessed exercise"
+    if not isinstance(part, str) or part not in EXERCISES[exercise].part_names:
         return f"{exercise}: a part it does not have"
     value = answer.get("value")
     if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
         return f"{exercise}/{part}: the value must be a finite number"
     unit = answer.get("unit")
-    if unit is not None and unit not in UNITS:
+    if unit is not None and (not isinstance(unit, str) or unit not in UNITS):
         return f"{exercise}/{part}: a unit check() does not know"
     if answer.get("seed") != seed_for(course_key=key, student_id=student_id, exercise_id=exercise):
         return f"{exercise}/{part}: the seed is not this student's (another student's numbers?)"

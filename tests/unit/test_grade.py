@@ -153,6 +153,22 @@ def test_canvas_and_gradescope_files(graded):
     assert {t["name"]: t["score"] for t in result["tests"]}["E13.3.2/isp"] == 1
 
 
+def test_answers_of_any_shape_are_refused_never_fatal():
+    odd = [{"exercise": ["P13.3"], "part": "empty_mass"},
+           {"exercise": "P13.3", "part": {"empty_mass": 1}},
+           {**answer("s01", "P13.3", "empty_mass"), "unit": ["kg"]},
+           {**answer("s01", "P13.3", "empty_mass"), "value": "2500"},
+           {**answer("s01", "P13.3", "empty_mass"), "unit": "furlong"},
+           {**answer("s01", "E13.3.2", "isp"), "exercise": "P13.1"}]
+    assert [grade._problem(a, "s01", COURSE, KEY) for a in odd] == [
+        "an answer to no exercise of the book", "P13.3: a part it does not have",
+        "P13.3/empty_mass: a unit check() does not know",
+        "P13.3/empty_mass: the value must be a finite number",
+        "P13.3/empty_mass: a unit check() does not know",
+        "P13.1 is not an assessed exercise"]
+    assert grade._problem(answer("s01", "P13.3", "empty_mass"), "s01", COURSE, KEY) is None
+
+
 def test_the_command_line(tmp_path, monkeypatch, capsys):
     (tmp_path / "course.toml").write_text(
         '[course]\nname = "AE 4301 test"\nassessed = ["P13.3"]\nkey_env = "TEST_COURSE_KEY"\n')
