@@ -153,6 +153,22 @@ def test_canvas_and_gradescope_files(graded):
     assert {t["name"]: t["score"] for t in result["tests"]}["E13.3.2/isp"] == 1
 
 
+def test_answers_of_any_shape_are_refused_never_fatal():
+    odd = [{"exercise": ["P13.3"], "part": "empty_mass"},
+           {"exercise": "P13.3", "part": {"empty_mass": 1}},
+           {**answer("s01", "P13.3", "empty_mass"), "unit": ["kg"]},
+           {**answer("s01", "P13.3", "empty_mass"), "value": "2500"},
+           {**answer("s01", "P13.3", "empty_mass"), "unit": "furlong"},
+           {**answer("s01", "E13.3.2", "isp"), "exercise": "P13.1"}]
+    assert [grade._problem(a, "s01", COURSE, KEY) for a in odd] == [
+        "an answer to no exercise of the book", "P13.3: a part it does not have",
+        "P13.3/empty_mass: a unit check() does not know",
+        "P13.3/empty_mass: the value must be a finite number",
+        "P13.3/empty_mass: a unit check() does not know",
+        "P13.1 is not an assessed exercise"]
+    assert grade._problem(answer("s01", "P13.3", "empty_mass"), "s01", COURSE, KEY) is None
+
+
 def test_the_command_line(tmp_path, monkeypatch, capsys):
     (tmp_path / "course.toml").write_text(
         '[course]\nname = "AE 4301 test"\nassessed = ["P13.3"]\nkey_env = "TEST_COURSE_KEY"\n')
@@ -183,7 +199,18 @@ def test_the_command_line_without_a_key(tmp_path, monkeypatch, capsys):
 def test_help_shows_examples(capsys):
     with pytest.raises(SystemExit):
         grade.main(["--help"])
-    assert "python -m rocketlib.grade --course course.toml" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "python -m rocketlib.grade --course course.toml" in out
+    assert "s1234567/exercises_13_4.ipynb" in out and "make gradescope" in out
+
+
+def test_folders_give_their_answer_files_and_notebooks_not_checkpoints(tmp_path):
+    for name in ("s01.json", "s02.ipynb", "s03/exercises_13_4.ipynb", "notes.txt",
+                 "s02/.ipynb_checkpoints/s02-checkpoint.ipynb"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("{}")
+    found = [p.relative_to(tmp_path).as_posix() for p in grade._inputs([tmp_path])]
+    assert found == ["s01.json", "s02.ipynb", "s03/exercises_13_4.ipynb"]
 
 
 @pytest.mark.parametrize("bad, message", [
