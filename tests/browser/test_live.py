@@ -792,6 +792,13 @@ def _check(browser, box, answers):
             for name in answers}
 
 
+def _packages():
+    """The package files the server gave so far (the worker's requests are not in the
+    page's network log), by file name."""
+    return [p.split("?")[0].rsplit("/", 1)[-1] for p in PrefixHandler.requests
+            if "/_static/live/pyodide/" in p and p.split("?")[0].endswith((".whl", ".zip"))]
+
+
 def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path):
     """An id gives a student's numbers; verdicts right and wrong; the file they download grades."""
     import csv
@@ -818,14 +825,15 @@ def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path)
     assert statement.text == exercise.statement()  # the book's numbers
     assert not _runtime_requests(_requested_urls(browser)), "fetched before the first check"
     # without an id, a check is against the book's numbers: the book's answer is right
-    one = _answer_box(browser, "E13.4.3")
-    (book_answer,) = solution("E13.4.3").values()
-    shown = _check(browser, one, {"E13.4.3": f"{book_answer:.3f}"})
-    assert shown["E13.4.3"].startswith("✓ Correct"), shown
-    _record("answers: first verdict [ms]", int(one.get_attribute("data-check-ms")))
-    loaded = [u for u in _requested_urls(browser) if u.split("?")[0].endswith((".whl", ".zip"))]
-    assert any("/scipy-" in u for u in loaded), loaded
-    assert not any("/matplotlib-" in u for u in loaded), "a check loaded matplotlib"
+    box = _answer_box(browser, "E13.4.1")
+    book_answer = solution("E13.4.1")["propellant_fraction"]
+    shown = _check(browser, box, {"E13.4.1/propellant_fraction": f"{book_answer:.5f}"})
+    assert shown["E13.4.1/propellant_fraction"].startswith("✓ Correct"), shown
+    _record("answers: first verdict [ms]", int(box.get_attribute("data-check-ms")))
+    loaded = _packages()
+    assert any(u.startswith("numpy-") for u in loaded), loaded
+    assert not any(u.startswith(("scipy-", "matplotlib-")) for u in loaded), \
+        f"the rocket equation's check loaded {loaded}"
 
     # the student's id: their numbers replace the book's in every box of the page
     ident.send_keys(STUDENT, Keys.ENTER)
@@ -845,6 +853,13 @@ def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path)
     shown = _check(browser, box, {"E13.4.1/burn_time": (f"{right['burn_time'] / 60:.4f}", "min")})
     assert shown["E13.4.1/burn_time"].startswith("✓ Correct"), shown
     _record("answers: later verdict [ms]", int(box.get_attribute("data-check-ms")))
+    # a flight's check: scipy comes when its solver first needs it (ambiance's atmosphere)
+    one = _answer_box(browser, "E13.4.3")
+    seed3 = seed_for(course_key=PRACTICE_KEY, student_id=STUDENT, exercise_id="E13.4.3")
+    (change,) = solution("E13.4.3", seed3).values()
+    shown = _check(browser, one, {"E13.4.3": f"{change:.2f}"})
+    assert shown["E13.4.3"].startswith("✓ Correct"), shown
+    assert any(u.startswith("scipy-") for u in _packages())
     # text that is no number is refused with its reason, and counts as no answer
     shown = _check(browser, one, {"E13.4.3": "12,5"})
     assert "without a comma" in shown["E13.4.3"], shown

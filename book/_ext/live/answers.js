@@ -108,7 +108,7 @@
         shown += 1;
         if (verdictOf.verdict !== "invalid") { // an entry that is no number costs nothing
           kept.push({ exercise: box.dataset.exercise, part, seed: result.seed,
-            value: verdictOf.value, unit: unitOf(box, input), time,
+            value: verdictOf.value, unit: unitOf(box, input) || null, time,
             verdict: verdictOf.verdict, message: verdictOf.message });
         }
       });

@@ -9,7 +9,8 @@ data-download-answers>``, with the course the edition was built for: its name, t
 draws each student's numbers, the book's version and the assessed exercises.
 
 ``answers.js`` does the rest in the browser: a check goes to the page's one Python (the
-worker of the live figures, which then loads numpy and scipy, not matplotlib) and runs
+worker of the live figures, which then loads numpy, scipy only where a solver needs it,
+and never matplotlib) and runs
 :func:`rocketlib.exercises.check` against the student's own variant; the student's
 questions replace the book's in each box; answers and verdicts are kept in the browser's
 storage and downloaded as the answer file that ``python -m rocketlib.grade`` grades.

@@ -84,7 +84,7 @@ async function script(path) { // a classic script, through the cache (importScri
 }
 
 // The start comes in stages, each once per page: Python itself ("boot"), then what a check
-// needs (numpy, scipy and the pure-Python wheels, rocketlib's among them: no matplotlib),
+// needs (numpy and the pure-Python wheels, rocketlib's among them: no scipy, no matplotlib),
 // then what a figure draws with (matplotlib and the rest of the figures' packages). A page
 // that only checks answers never loads the third.
 let manifest = null;
@@ -135,10 +135,10 @@ del bytecode`;
 async function load(kind) {
   const t1 = performance.now();
   const steps = kind === "check" ? 3 : 4;
-  const what = kind === "check" ? "numpy and scipy" : "numpy, scipy and matplotlib";
+  const what = kind === "check" ? "numpy" : "numpy, scipy and matplotlib";
   // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
   // packages it never imports to draw), or else the closure, by name; a check takes only
-  // those of numpy and scipy. A shared library (OpenBLAS, under scipy) loads by name only,
+  // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy) loads by name only,
   // and first: the packages loaded by URL do not wait for what they link to.
   const checks = new Set(manifest.check || []);
   const entries = (manifest.bytecode ? manifest.bytecode.load : [])
@@ -250,17 +250,28 @@ async function run({ id, program, index, code }) {
     images: result.images.map((bytes) => new Blob([bytes], { type: "image/png" })) });
 }
 
-// An exercise's questions for one student, and the check of the answers in its boxes; a
-// package beyond numpy and scipy that a solver imports is loaded on the first need.
+// An exercise's questions for one student, and the check of the answers in its boxes. A
+// check loads numpy only; a solver that imports more (scipy's brentq, ambiance) fails with
+// ModuleNotFoundError, and the package of that module is loaded (by its name in the lock,
+// with the lock's sha256) and the call made again.
 async function python(call) {
-  let result = call();
-  if (/ModuleNotFoundError/.test(result.error || "") && closure) {
-    await closure();
-    closure = null;
-    result = call();
+  for (;;) {
+    const result = call();
+    const missing = /ModuleNotFoundError: No module named '([\w]+)/.exec(result.error || "");
+    if (!missing) {
+      if (result.error) throw new Error(result.error.trim().split("\n").pop());
+      return result.value;
+    }
+    const before = Object.keys(pyodide.loadedPackages).length;
+    await pyodide.loadPackagesFromImports(`import ${missing[1]}`, { messageCallback: () => {} });
+    if (Object.keys(pyodide.loadedPackages).length === before) {
+      throw new Error(result.error.trim().split("\n").pop());
+    }
+    if (manifest.bytecode) { // the bytecode of what just came, beside its sources
+      pyodide.globals.set("bytecode", await later.bytecode);
+      pyodide.runPython(UNPACK);
+    }
   }
-  if (result.error) throw new Error(result.error);
-  return result.value;
 }
 const calling = (fn) => () => {
   try { return { value: JSON.parse(fn()) }; } catch (error) { return { error: String(error.message || error) }; }
