@@ -19,6 +19,11 @@ second file of a student, another book version, an answer with another student's
 for an exercise not assessed. Each is reported in ``summary.csv``, beside every file that
 was read, so nothing handed in is lost.
 
+The answer to an open design (E13.6.5, a ``"vehicle design"`` part) is the design itself:
+its ``value`` is a list of stages, stage 1 first, with no ``unit``
+(``[{"isp": 450, "propellant_mass": 30000.0, "empty_mass": 3400.0}, ...]``), and it is
+worth one point when it meets every requirement of that student's variant.
+
 Outputs, in the output folder: ``gradebook.csv`` (a row per student of the roster, a
 column per part, the total), ``canvas.csv`` (Canvas's gradebook import: Student, ID, SIS
 User ID, Section, the assignment), ``gradescope/<student_id>.json`` (Gradescope's
@@ -44,6 +49,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from rocketlib.exercises import EXERCISES, check, seed_for
+from rocketlib.exercises.model import VEHICLE_DESIGN
 
 __all__ = ["FORMAT", "Course", "Gradebook", "grade_class", "main", "read_roster",
            "write_outputs"]
@@ -174,6 +180,11 @@ class Gradebook:
         return sum(self.points.get(student_id, {}).values())
 
 
+def _is_design(exercise, part):
+    """True for a part answered by a design (a JSON list of stages), not a number."""
+    return any(p.name == part and p.kind == VEHICLE_DESIGN for p in EXERCISES[exercise].parts)
+
+
 def _problem(answer, student_id, course, key):
     """Why one answer of a file is not graded, or None."""
     exercise, part = answer.get("exercise"), answer.get("part")
@@ -182,7 +193,11 @@ def _problem(answer, student_id, course, key):
     if part not in {p.name for p in EXERCISES[exercise].parts}:
         return f"{exercise} has no part {part!r}"
     value = answer.get("value")
-    if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+    if _is_design(exercise, part):
+        if not isinstance(value, list):
+            return f"{exercise}/{part}: the value must be a list of stages, got {value!r}"
+    elif (not isinstance(value, (int, float)) or isinstance(value, bool)
+          or not math.isfinite(value)):
         return f"{exercise}/{part}: the value must be a finite number, got {value!r}"
     if answer.get("seed") != seed_for(course_key=key, student_id=student_id, exercise_id=exercise):
         return f"{exercise}/{part}: the seed is not this student's (another student's numbers?)"
@@ -264,7 +279,8 @@ def grade_class(paths: Iterable, *, course: Course, students: Mapping[str, Stude
                 latest[slot] = answer
         points, lines = {}, []
         for exercise in course.assessed:
-            given = {part: (float(a["value"]), a.get("unit") or None)
+            given = {part: a["value"] if _is_design(e, part)
+                     else (float(a["value"]), a.get("unit") or None)
                      for (e, part), a in latest.items() if e == exercise}
             seed = seed_for(course_key=key, student_id=student_id, exercise_id=exercise)
             verdicts = {}

@@ -39,7 +39,8 @@ from rocketlib.examples import (
     PROBLEM_13_6,
     TO_ORBIT_VEHICLE,
 )
-from rocketlib.exercises.model import Part
+from rocketlib.exercises.design import StagedVehicleRequirement
+from rocketlib.exercises.model import VEHICLE_DESIGN, Part
 from rocketlib.exercises.registry import exercise
 from rocketlib.exercises.variants import Parameter
 from rocketlib.lagrange import extrema_on_circle
@@ -982,6 +983,52 @@ def _e13_6_4(*, isp, structural_ratio, payload_mass, delta_v_kms):
     r = optimal_staging(delta_v_kms * 1e3, isp=[isp] * 3, structural_ratio=[structural_ratio] * 3,
                         payload_mass=payload_mass)
     return {"n": r.mass_ratios[0], "total_mass": r.total_mass}
+
+
+# E13.6.5's technology: what any stage may be built with (not drawn: the same for everyone)
+_OPEN_DESIGN = StagedVehicleRequirement(payload_mass=1.0, delta_v=1.0, max_liftoff_mass=1.0)
+
+
+def _lightest_open_design(values):
+    """Lift-off mass of the lightest vehicle for E13.6.5's variant ``values`` [kg]."""
+    t = _OPEN_DESIGN
+    return optimal_staging(values["delta_v_kms"] * 1e3, isp=[t.isp_range[1]] * t.max_stages,
+                           structural_ratio=[t.min_structural_ratio] * t.max_stages,
+                           payload_mass=values["payload_mass"]).total_mass
+
+
+@exercise(
+    "E13.6.5",
+    section="13.6",
+    difficulty="challenge",
+    kind="design",
+    title="An open design: any launcher that meets the requirement",
+    question=(
+        f"Design a launcher of at most {_OPEN_DESIGN.max_stages} stages, stacked in tandem "
+        "and fired one after the other, that gives a {payload_mass:,} kg payload at least "
+        "{delta_v_kms} km/s in field-free space (orbit speed and losses together) and weighs "
+        "no more than {max_mass_t} t at lift-off, payload included. Each stage's engine may "
+        f"have any specific impulse from {_OPEN_DESIGN.isp_range[0]:.0f} to "
+        f"{_OPEN_DESIGN.isp_range[1]:.0f} s, and no stage can be built with a structural "
+        f"ratio below {_OPEN_DESIGN.min_structural_ratio:.2f}. There is no single answer: "
+        "any design that meets every requirement is accepted. Give it as a list of stages, "
+        "stage 1 (the bottom) first, each with its Isp, propellant mass and empty mass."
+    ),
+    parts=(Part("stages", "vehicle design", kind=VEHICLE_DESIGN),),
+    parameters=(
+        Parameter("payload_mass", default=5000, low=2000, high=8000, unit="kg", decimals=0),
+        Parameter("delta_v_kms", default=9.0, low=8.0, high=9.5, unit="km/s", decimals=1),
+        Parameter("max_mass_t", default=70, low=20, high=120, unit="t", decimals=0),
+    ),
+    # feasible with room to spare (the lightest vehicle at most 90 % of the limit), yet not
+    # so loose that any split passes (at least 60 %)
+    valid=lambda v: 0.6 <= _lightest_open_design(v) / (v["max_mass_t"] * 1e3) <= 0.9,
+)
+def _e13_6_5(*, payload_mass, delta_v_kms, max_mass_t):
+    # not a design: the requirement that judges the student's (rocketlib.exercises.design)
+    return {"stages": dataclasses.replace(_OPEN_DESIGN, payload_mass=payload_mass,
+                                          delta_v=delta_v_kms * 1e3,
+                                          max_liftoff_mass=max_mass_t * 1e3)}
 
 
 # ---------------------------------------------------------------------------------------------

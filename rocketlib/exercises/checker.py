@@ -4,7 +4,9 @@ A verdict says "Correct (within 1 %).", "Close, but not within 1 %: ..." (within
 twice the tolerance) or "Not yet: ...". A wrong answer gets a hint when it is
 the right number in another unit (km/s for m/s, tonnes for kg, minutes for
 seconds, radians for degrees, ...), with the wrong sign, or a specific impulse
-given as the exhaust velocity c = Isp g0 (or the reverse).
+given as the exhaust velocity c = Isp g0 (or the reverse). An open design (a
+``"vehicle design"`` part) has no answer to compare with: the requirement its
+exercise states judges the design (:mod:`rocketlib.exercises.design`).
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ from types import MappingProxyType
 
 from rocketlib._validation import require_real
 from rocketlib.constants import G0
-from rocketlib.exercises.model import UNITS, CheckResult, PartCheck
+from rocketlib.exercises.design import read_design
+from rocketlib.exercises.model import UNITS, VEHICLE_DESIGN, CheckResult, PartCheck
 from rocketlib.exercises.registry import EXERCISES, GradedByInstructor, solution
 from rocketlib.exercises.variants import require_seed
 
@@ -68,6 +71,8 @@ def _unit_verdict(part, unit):
 
 def _form(part, value, unit):
     """The verdict on one part of an assessed exercise: its form and unit, never its value."""
+    if part.kind == VEHICLE_DESIGN:  # its form was read with the answer
+        return PartCheck(part.name, False, "Recorded; graded by your instructor.")
     wrong = None if unit is None else _unit_verdict(part, unit)
     if wrong is not None:
         return wrong
@@ -78,6 +83,8 @@ def _form(part, value, unit):
 
 def _judge(part, expected, value, unit):
     """The verdict on one part; ``value`` as given, in ``unit`` (None: the part's unit)."""
+    if part.kind == VEHICLE_DESIGN:  # any design meeting the requirement passes
+        return expected.judge(value, part=part.name)
     if unit is not None:
         dimension, size = _unit_size(unit)
         wrong = _unit_verdict(part, unit)
@@ -151,11 +158,14 @@ def check(exercise_id, answer, unit=None, *, seed=None):
     ----------
     exercise_id : str
         An id of :data:`~rocketlib.exercises.EXERCISES`, e.g. ``"P13.2"`` or ``"E13.5.1"``.
-    answer : float, (float, str) or dict
+    answer : float, (float, str), list or dict
         For a one-part exercise, the number (a Python or numpy number) or a
         ``(number, unit)`` pair. For any exercise, a dict from part names
         (``EXERCISES[exercise_id].part_names``) to numbers or to ``(number, unit)``
-        pairs; parts left out are reported as not checked yet.
+        pairs; parts left out are reported as not checked yet. For an open design
+        (a ``"vehicle design"`` part), the design: a list of stages, stage 1 first,
+        each a dict of ``isp`` [s], ``propellant_mass`` and ``empty_mass`` [kg]
+        (:mod:`rocketlib.exercises.design`), alone or as that part's value in the dict.
     unit : str, optional
         The unit of a number given alone, one of :data:`~rocketlib.exercises.UNITS`;
         default: the part's own SI unit (see ``EXERCISES[exercise_id].parts``).
@@ -167,6 +177,9 @@ def check(exercise_id, answer, unit=None, *, seed=None):
     Returns
     -------
     CheckResult
+        A design is judged against the question's requirements, not against a
+        design of ours: any that meets them all is "Correct: ...", any other is
+        "Not yet: ..." with each requirement it misses.
         ``.correct`` (every part answered and right), ``.complete``,
         ``.unanswered`` and a message per part answered: "Correct (within 1 %).",
         "Close, but not within 1 %: ..." (within twice the tolerance) or
@@ -177,7 +190,8 @@ def check(exercise_id, answer, unit=None, *, seed=None):
     ------
     ValueError
         For an unknown exercise id, part name or unit, a number for a
-        multi-part exercise, an answer that is not a finite number, or a bad seed.
+        multi-part exercise, an answer that is not a finite number, a design that is
+        not a list of such stages, or a bad seed.
 
     Examples
     --------
@@ -213,13 +227,23 @@ def check(exercise_id, answer, unit=None, *, seed=None):
                 f"({', '.join(exercise.part_names)}), got an empty dict"
             )
         given = {}
+        kinds = {p.name: p.kind for p in exercise.parts}
         for name, item in answer.items():
             if name not in exercise.part_names:
                 raise ValueError(
                     f"answer has an unknown part {name!r}; the parts of {exercise_id} are "
                     f"{', '.join(exercise.part_names)}"
                 )
-            given[name] = _pair(f"answer[{name!r}]", item)
+            given[name] = ((item, None) if kinds[name] == VEHICLE_DESIGN
+                           else _pair(f"answer[{name!r}]", item))
+            if kinds[name] == VEHICLE_DESIGN:
+                read_design(item)  # its form, before any verdict
+    elif exercise.parts[0].kind == VEHICLE_DESIGN and len(exercise.parts) == 1:
+        if unit is not None:
+            raise ValueError(f"unit must be None for a design (its stages give isp in s and "
+                             f"masses in kg), got {unit!r}")
+        read_design(answer)
+        given = {exercise.parts[0].name: (answer, None)}
     else:
         if len(exercise.parts) > 1:
             raise ValueError(

@@ -64,8 +64,13 @@ estimate a number without the full calculation (judged against the full one, wit
 tolerance an estimate can meet), or write a program (an integrator) whose numbers are then
 checked against the library's."""
 
-PART_KINDS = ("", "specific impulse", "exhaust velocity")
-"""What :attr:`Part.kind` may say; the two named kinds get the Isp <-> c = Isp g0 hint."""
+PART_KINDS = ("", "specific impulse", "exhaust velocity", "vehicle design")
+"""What :attr:`Part.kind` may say; the two named quantities get the Isp <-> c = Isp g0 hint.
+A ``"vehicle design"`` part is answered by a design, not a number: a list of stages
+(:func:`rocketlib.exercises.design.read_design`), judged by the requirement the exercise's
+solver returns (:class:`~rocketlib.exercises.design.StagedVehicleRequirement`)."""
+
+VEHICLE_DESIGN = "vehicle design"
 
 
 @dataclass(frozen=True)
@@ -88,7 +93,9 @@ class Part:
         True when the answer is a whole number that must be exact (a count).
     kind : str
         ``"specific impulse"`` or ``"exhaust velocity"`` for those quantities (an
-        answer given as the other one, c = Isp g0, then gets a hint); else ``""``.
+        answer given as the other one, c = Isp g0, then gets a hint); ``"vehicle design"``
+        for a part answered by a design that any vehicle meeting the requirement passes
+        (pure number unit ``""``; its tolerances are not used); else ``""``.
 
     Raises
     ------
@@ -131,6 +138,9 @@ class Part:
         if self.kind not in PART_KINDS:
             raise ValueError(f"kind of part {self.name!r} must be one of {PART_KINDS}, "
                              f"got {self.kind!r}")
+        if self.kind == VEHICLE_DESIGN and (self.unit or self.integer):
+            raise ValueError(f"a vehicle design part carries its units in its stages: unit "
+                             f"'' and integer False, got {self.unit!r} for part {self.name!r}")
         expected_unit = {"specific impulse": "s", "exhaust velocity": "m/s"}.get(self.kind)
         if expected_unit and self.unit != expected_unit:
             raise ValueError(f"a {self.kind} part is in {expected_unit}, got unit "
@@ -139,6 +149,8 @@ class Part:
     @property
     def tolerance_text(self) -> str:
         """The tolerance in words, e.g. ``"within 1 %"``."""
+        if self.kind == VEHICLE_DESIGN:
+            return "when it meets every requirement"
         if self.integer:
             return "exactly"
         if self.abs_tol:
@@ -146,6 +158,9 @@ class Part:
         return f"within {100 * self.rel_tol:g} %"
 
     def _kind_text(self):
+        if self.kind == VEHICLE_DESIGN:
+            return ("a list of stages, stage 1 first, each a dict of isp (s), "
+                    "propellant_mass and empty_mass (kg)")
         if self.integer:
             return "a whole number"
         return f"in {self.unit}" if self.unit else "a pure number"

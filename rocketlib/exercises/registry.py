@@ -46,7 +46,14 @@ import math
 from collections.abc import Callable
 from types import MappingProxyType
 
-from rocketlib.exercises.model import DIFFICULTIES, KINDS, Exercise, ExerciseList, Part
+from rocketlib.exercises.model import (
+    DIFFICULTIES,
+    KINDS,
+    VEHICLE_DESIGN,
+    Exercise,
+    ExerciseList,
+    Part,
+)
 from rocketlib.exercises.variants import Parameter, Variant, check_template, render
 
 __all__ = ["EXERCISES", "GradedByInstructor", "exercise", "list_exercises", "solution",
@@ -82,6 +89,10 @@ def _answer_range(id, answer_range, parts, parameters):
     if not parameters:
         if answer_range:
             raise ValueError(f"answer_range of {id} is for an exercise with parameters")
+        return MappingProxyType({})
+    # a vehicle design has no range: any design meeting the requirement passes
+    parts = [p for p in parts if p.kind != VEHICLE_DESIGN]
+    if not parts and answer_range is None:
         return MappingProxyType({})
     if not isinstance(answer_range, dict) or set(answer_range) != {p.name for p in parts}:
         raise ValueError(f"answer_range of {id} must give a (low, high) for each part "
@@ -132,7 +143,7 @@ def exercise(id, *, section, title, question, parts, difficulty, kind, printed=N
     answer_range : dict, optional
         With ``parameters``: part name -> (low, high), the sensible range every
         variant's answer lies in, in the part's SI unit (the tests prove it over
-        1,000 seeds).
+        1,000 seeds); none for a ``"vehicle design"`` part.
     valid : callable, optional
         ``valid(values) -> bool``: constraints between the parameters that a drawn
         variant must meet (a draw that fails is redrawn).
@@ -258,11 +269,16 @@ def _solve(exercise_id, items):
     if missing:
         raise ValueError(f"the solver of {exercise_id} returned no value for "
                          f"{', '.join(sorted(missing))}")
-    return MappingProxyType({p.name: float(values[p.name]) for p in exercise_.parts})
+    # a vehicle design part's "solution" is the requirement that judges a design
+    return MappingProxyType({p.name: values[p.name] if p.kind == VEHICLE_DESIGN
+                             else float(values[p.name]) for p in exercise_.parts})
 
 
 def solution(exercise_id, seed=None):
     """The solution of an exercise: part name -> value in the part's SI unit (cached).
+
+    For a ``"vehicle design"`` part the value is the requirement any design is judged by
+    (:class:`~rocketlib.exercises.design.StagedVehicleRequirement`), not a design.
 
     For the checker; not shown to students by any page.
 

@@ -21,7 +21,7 @@ PAGES = [ROOT / "book" / "api.md", *sorted((ROOT / "book" / "api").glob("*.md"))
 DIRECTIVE = re.compile(r"^\.\. auto(function|class|exception|data|module):: (\S+)", re.MULTILINE)
 MODULES = {"rocketlib", "rocketlib.constants", "rocketlib.examples", "rocketlib.figures",
            "rocketlib.widgets", "rocketlib.widgets.jupyter", "rocketlib.exercises",
-           "rocketlib.book", "rocketlib.tables"}
+           "rocketlib.exercises.design", "rocketlib.book", "rocketlib.tables"}
 
 
 def documented():

@@ -8,8 +8,9 @@ on its section's page exactly once:
   own text, glued from the registry under the name ``<id>-question`` (so the
   page cannot drift from what ``check`` grades), or else typed in full;
 * with a self-check cell outside the solution whose stored verdict gives
-  nothing away, and a gated solution (``{solution-start}`` ... ``{solution-end}``)
-  that ends on a ``check`` of its computed answer saying "Correct" for every part;
+  nothing away (an open design's holds a vehicle to replace, not a number), and a
+  gated solution (``{solution-start}`` ... ``{solution-end}``) that ends on a ``check``
+  of its computed answer saying "Correct" for every part;
 * a chapter problem (P13.n) says so in its title, shows the printed answer beside
   ours in its solution (``printed_vs_ours``), and P13.1 says why its data are ours;
 * an exercise worked with an interactive figure has the live explorer cell next to
@@ -272,7 +273,10 @@ def test_placeholder_check_is_the_common_one(exercise_id):
     (cell,) = [c for _, c in p.code_cells(box + 1, start)
                if exercise_id in CHECK_CALL.findall(source(c))]
     text = source(cell)
-    if len(exercise.parts) == 1:
+    if exercise.parts[0].kind == "vehicle design":  # an open design: a vehicle to replace
+        assert text.startswith("# replace the stages by your design, stage 1 first\n")
+        assert text.endswith(f'check("{exercise_id}", stages)')
+    elif len(exercise.parts) == 1:
         assert text == f'check("{exercise_id}", 1.0)  # replace 1.0 by your answer'
     else:
         assert text.startswith(

@@ -19,6 +19,7 @@ from wrong_answers import wrong_answer
 
 from rocketlib import examples
 from rocketlib.exercises import EXERCISES, UNITS, CheckResult, Exercise, Part, PartCheck, check
+from rocketlib.exercises.design import StagedVehicleRequirement
 
 G0, R_E, ATM = 9.81, 6378e3, 101325.0
 EXAMPLE_13_3 = examples.EXAMPLE_13_3.vehicle_inputs()
@@ -110,8 +111,28 @@ def _pitchover_for_horizontal_burnout():
     return b
 
 
+def _similar_stages(n_stages, *, isp, eps, payload, delta_v):
+    """Similar stages, each giving delta_v / N (Eq. 13.59), sized by hand from the top down.
+
+    Each stage has the mass ratio n = exp(delta_v / (N Isp g0)), hence the payload ratio
+    lambda = (1 - eps n) / (n - 1) (Eq. 13.38 solved for it), and weighs what it carries
+    over lambda; eps of that is structure.
+    """
+    n = math.exp(delta_v / (n_stages * isp * G0))
+    lam = (1 - eps * n) / (n - 1)
+    stages, above = [], payload
+    for _ in range(n_stages):
+        mass = above / lam
+        stages.insert(0, {"isp": isp, "propellant_mass": (1 - eps) * mass,
+                          "empty_mass": eps * mass})
+        above += mass
+    return stages
+
+
 def _independent(exercise_id):
     g50 = G0 / (1 + 50e3 / R_E) ** 2
+    if exercise_id == "E13.6.5":  # any design that meets the requirement: two similar stages
+        return {"stages": _similar_stages(2, isp=450, eps=0.10, payload=5000, delta_v=9.0e3)}
     if exercise_id == "P13.1":
         return _p13_1()
     if exercise_id == "P13.2":
@@ -297,6 +318,11 @@ def _independent_orbit(exercise_id):
 
 
 IDS = list(EXERCISES)
+# the exercises answered by numbers (an open design is answered by a vehicle, tested below)
+NUMERIC_IDS = [i for i, e in EXERCISES.items()
+               if all(p.kind != "vehicle design" for p in e.parts)]
+NUMERIC_PARTS = {i: {p.name for p in e.parts if p.kind != "vehicle design"}
+                 for i, e in EXERCISES.items()}
 _CACHE = {}
 
 
@@ -345,7 +371,7 @@ def test_right_answer_is_accepted(exercise_id):
         assert verdict.message.startswith("Correct")
 
 
-@pytest.mark.parametrize("exercise_id", IDS)
+@pytest.mark.parametrize("exercise_id", NUMERIC_IDS)
 def test_wrong_answer_is_rejected_without_revealing_the_answer(exercise_id):
     exercise = EXERCISES[exercise_id]
     answers = independent(exercise_id)
@@ -361,7 +387,7 @@ def test_wrong_answer_is_rejected_without_revealing_the_answer(exercise_id):
                     assert shown not in text, (shown, text)
 
 
-@pytest.mark.parametrize("exercise_id", IDS)
+@pytest.mark.parametrize("exercise_id", NUMERIC_IDS)
 def test_wrong_unit_gets_a_hint(exercise_id):
     exercise = EXERCISES[exercise_id]
     answers = independent(exercise_id)
@@ -695,7 +721,9 @@ def test_every_solver_returns_its_parts():
     for exercise_id, ex in EXERCISES.items():
         values = solution(exercise_id)
         assert tuple(values) == ex.part_names
-        assert all(math.isfinite(v) for v in values.values())
+        assert all(math.isfinite(v) for i, v in values.items() if i in NUMERIC_PARTS[exercise_id])
+    # an open design's solver returns the requirement that judges a design, not a design
+    assert isinstance(solution("E13.6.5")["stages"], StagedVehicleRequirement)
 
 
 def test_list_exercises_and_print_exercise():
@@ -722,3 +750,141 @@ def test_import_rocketlib_gives_the_exercises_lazily():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert int(out) == len(EXERCISES)
+
+
+# ---------------------------------------------------------------------------------------------
+# E13.6.5, an open design: any vehicle that meets the requirement passes
+# ---------------------------------------------------------------------------------------------
+# The book's variant: 5000 kg to 9.0 km/s, at most 70 t, Isp 250 to 450 s, eps >= 0.10, at
+# most 3 stages. Each design below is sized, and its fate worked out, by hand.
+
+
+def _rocket_equation(stages, payload):
+    """Field-free speed of the stages, stage by stage from the top: c ln(m0 / mf), Eq. 13.28."""
+    speed, above = 0.0, payload
+    for stage in reversed(stages):
+        m0 = above + stage["propellant_mass"] + stage["empty_mass"]
+        speed += stage["isp"] * G0 * math.log(m0 / (m0 - stage["propellant_mass"]))
+        above = m0
+    return speed
+
+
+def test_e13_6_5_accepts_designs_that_meet_the_requirement():
+    two = _similar_stages(2, isp=450, eps=0.10, payload=5000, delta_v=9.0e3)
+    # by hand: n = exp(9000 / (2 x 4414.5)) = 2.7715, lambda = 0.4081, so 12.25 t and 42.28 t
+    assert 5000 + sum(s["propellant_mass"] + s["empty_mass"] for s in two) == pytest.approx(
+        59.53e3, rel=1e-3)
+    # n = exp(9050 / (3 x 4316.4)) = 2.0115, lambda = 0.7699: 6.49, 14.93 and 34.32 t
+    three = _similar_stages(3, isp=440, eps=0.11, payload=5000, delta_v=9.05e3)
+    assert _rocket_equation(three, 5000) > 9.0e3
+    assert 5000 + sum(s["propellant_mass"] + s["empty_mass"] for s in three) == pytest.approx(
+        60.74e3, rel=1e-3)
+    # the same vehicle with round numbers and a margin: 14 t, 3 t, then 5000 kg of payload
+    rounded = [{"isp": 450, "propellant_mass": 40_000, "empty_mass": 4_500},
+               {"isp": 450, "propellant_mass": 10_500, "empty_mass": 1_200}]
+    assert _rocket_equation(rounded, 5000) > 9.0e3  # 9.05 km/s, by hand
+    for design in (two, three, rounded):
+        result = check("E13.6.5", design)
+        assert result.correct, str(result)
+        assert str(result).startswith("E13.6.5: Correct: it meets every requirement")
+    # the same, as the part of a dict and through JSON (an answer file holds it so)
+    import json
+
+    assert check("E13.6.5", {"stages": json.loads(json.dumps(rounded))}).correct
+    assert "2 stages, 61.2 t at lift-off" in str(check("E13.6.5", rounded))
+
+
+def test_e13_6_5_says_which_requirement_a_design_misses():
+    def verdict(design):
+        result = check("E13.6.5", design)
+        assert not result.correct and "Not yet: " in str(result)
+        return str(result)
+
+    # Isp 300 s: n = exp(9000 / (2 x 2943)) = 4.614, lambda = 0.149: some 297 t, over 70 t
+    heavy = _similar_stages(2, isp=300, eps=0.10, payload=5000, delta_v=9.0e3)
+    text = verdict(heavy)
+    assert "lift-off mass of 297" in text and "over the limit of 70.0 t" in text
+    assert "short" not in text and "structural" not in text
+    # three similar stages of 420 s at eps 0.12: n = exp(9000 / (3 x 4120.2)) = 2.0712,
+    # lambda = 0.7015, so 7.13 + 17.29 + 41.93 t and the payload: 71.34 t, just over
+    text = verdict(_similar_stages(3, isp=420, eps=0.12, payload=5000, delta_v=9.0e3))
+    assert text == "E13.6.5: Not yet: the lift-off mass of 71.3 t is over the limit of 70.0 t."
+    # one stage of 60 t: 4414.5 m/s x ln(60 / 10.5) = 7694 m/s, 1306 m/s short
+    single = [{"isp": 450, "propellant_mass": 49_500, "empty_mass": 5_500}]
+    assert _rocket_equation(single, 5000) == pytest.approx(7694, abs=1)
+    text = verdict(single)
+    assert "it reaches 7.694 km/s, 1305.7 m/s short of 9.000 km/s" in text
+    assert "lift-off" not in text
+    # the round design of the test above with 1 t less propellant in stage 1: stage 2 gives
+    # 4414.5 m/s x ln(16.7 / 6.2) = 4373.7 m/s, stage 1 4414.5 m/s x ln(60.2 / 21.2)
+    # = 4607.7 m/s: 8981.4 m/s, 18.6 m/s short
+    near = [{"isp": 450, "propellant_mass": 39_000, "empty_mass": 4_500},
+            {"isp": 450, "propellant_mass": 10_500, "empty_mass": 1_200}]
+    assert _rocket_equation(near, 5000) == pytest.approx(8981.4, abs=0.1)
+    assert verdict(near) == "E13.6.5: Not yet: it reaches 8.981 km/s, 18.6 m/s short of 9.000 km/s."
+    # stage 1 built at eps = 4000 / 44000 = 0.0909, below 0.10; nothing else wrong
+    light = [{"isp": 450, "propellant_mass": 40_000, "empty_mass": 4_000},
+             {"isp": 450, "propellant_mass": 10_500, "empty_mass": 1_200}]
+    assert _rocket_equation(light, 5000) > 9.0e3
+    text = verdict(light)
+    assert text.endswith("stage 1's structural ratio of 0.0909 is below the minimum of 0.10.")
+    # an engine of 460 s, and four stages: each named, with the mass too
+    four = [{"isp": isp, "propellant_mass": 30_000, "empty_mass": 4_000}
+            for isp in (300, 460, 450, 450)]
+    text = verdict(four)
+    assert "it has 4 stages, more than the 3 allowed" in text
+    assert "stage 2's Isp of 460 s is outside 250 to 450 s" in text
+    assert "lift-off mass of 141.0 t is over the limit of 70.0 t" in text
+    # a failing verdict tells the design's own numbers, never one that would pass
+    for design in (heavy, single, light):
+        text = verdict(design)
+        for stage in _similar_stages(2, isp=450, eps=0.10, payload=5000, delta_v=9.0e3):
+            assert f"{stage['propellant_mass']:,.0f}" not in text
+            assert f"{stage['propellant_mass'] / 1e3:.1f}" not in text
+
+
+@pytest.mark.parametrize("design, pattern", [
+    (1.0, "a design must be a list of stages"),
+    ([], "a design must be a list of stages"),
+    ("stages", "a design must be a list of stages"),
+    ([{"isp": 450, "propellant_mass": 9000}], "stage 1 of the design must be a dict with"),
+    ([{"isp": 450, "propellant_mass": 9000, "empty_mass": 1000, "thrust": 1e5}],
+     "stage 1 of the design must be a dict with"),
+    ([{"isp": 450, "propellant_mass": 9000, "empty_mass": 1000},
+      {"isp": 450, "propellant_mass": -1, "empty_mass": 100}],
+     "stage 2 of the design: propellant_mass must be"),
+    ([{"isp": "450", "propellant_mass": 9000, "empty_mass": 1000}], "stage 1 of the design"),
+])
+def test_e13_6_5_refuses_what_is_not_a_design(design, pattern):
+    with pytest.raises(ValueError, match=pattern):
+        check("E13.6.5", design)
+
+
+def test_e13_6_5_has_no_unit_and_no_reference_to_give_away():
+    design = _similar_stages(2, isp=450, eps=0.10, payload=5000, delta_v=9.0e3)
+    with pytest.raises(ValueError, match="unit must be None for a design"):
+        check("E13.6.5", design, unit="kg")
+    e = EXERCISES["E13.6.5"]
+    assert e.kind == "design" and not e.answer_range
+    assert "any design that meets every requirement is accepted" in e.question
+    assert "accepted when it meets every requirement" in e.self_check_markdown()
+
+
+def test_e13_6_5_assessed_is_recorded_after_its_form_is_read(monkeypatch):
+    # in a course's student edition the solver is a stub (GradedByInstructor): no requirement
+    # to judge by, so a design's form is read and the design recorded
+    from rocketlib.exercises import GradedByInstructor, registry
+
+    def stub(**values):
+        raise GradedByInstructor("E13.6.5")
+
+    monkeypatch.setitem(registry._SOLVERS, "E13.6.5", stub)
+    registry._solve.cache_clear()
+    try:
+        design = _similar_stages(2, isp=300, eps=0.10, payload=5000, delta_v=9.0e3)
+        assert str(check("E13.6.5", design)) == (
+            "E13.6.5: Recorded; graded by your instructor.")
+        with pytest.raises(ValueError, match="stage 1 of the design must be a dict"):
+            check("E13.6.5", [{"isp": 300}])
+    finally:
+        registry._solve.cache_clear()

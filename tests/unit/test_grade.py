@@ -8,11 +8,12 @@ expected gradebook is written from those rules, not from the grader's output.
 
 import csv
 import json
+import math
 
 import pytest
 
 from rocketlib import grade
-from rocketlib.exercises import seed_for
+from rocketlib.exercises import check, seed_for
 from rocketlib.exercises.registry import solution
 
 KEY = "test course key"
@@ -208,3 +209,43 @@ def test_a_key_file_inside_the_repository_is_refused(tmp_path):
         inside.key()
     (tmp_path / "key.txt").write_text(KEY + "\n")
     assert grade.Course(name="x", assessed=("P13.3",), key_file=tmp_path / "key.txt").key() == KEY
+
+
+def test_an_open_design_is_graded_by_its_requirement(tmp_path):
+    # E13.6.5: the answer is the vehicle (a JSON list of stages), worth one point when it
+    # meets the student's own variant. s01's design is sized by hand for s01's numbers (two
+    # similar stages at 450 s, eps 0.10, Eq. 13.59 inverted); s02 hands in the same vehicle
+    # with 40 % less propellant in each stage, s03 a number instead of a design.
+    from rocketlib.exercises import variant
+
+    course = grade.Course(name="design test", assessed=("E13.6.5",))
+    g0 = 9.81
+
+    def design_for(student):
+        v = variant("E13.6.5", seed(student, "E13.6.5")).values
+        n = math.exp(v["delta_v_kms"] * 1e3 * 1.001 / (2 * 450 * g0))
+        lam = (1 - 0.10 * n) / (n - 1)
+        top = v["payload_mass"] / lam
+        bottom = (v["payload_mass"] + top) / lam
+        return [{"isp": 450, "propellant_mass": 0.9 * m, "empty_mass": 0.1 * m}
+                for m in (bottom, top)]
+
+    def one(student, value):
+        return {"exercise": "E13.6.5", "part": "stages", "seed": seed(student, "E13.6.5"),
+                "value": value, "time": "2027-03-01T10:00:00Z"}
+
+    weak = [{**s, "propellant_mass": 0.6 * s["propellant_mass"]} for s in design_for("s02")]
+    for student, value in (("s01", design_for("s01")), ("s02", weak), ("s03", 1.0)):
+        (tmp_path / f"{student}.json").write_text(
+            json.dumps(answer_file(student, [one(student, value)])))
+    students = {s: grade.Student(s, f"Student {s}") for s in ("s01", "s02", "s03")}
+    book = grade.grade_class(sorted(tmp_path.glob("*.json")), course=course,
+                             students=students, key=KEY, book_version=VERSION)
+    assert {s: book.total(s) for s in students} == {"s01": 1, "s02": 0, "s03": 0}
+    assert book.feedback["s01"] == [
+        "E13.6.5/stages: " + check("E13.6.5", design_for("s01"),
+                                   seed=seed("s01", "E13.6.5")).parts[0].message]
+    assert book.feedback["s01"][0].startswith("E13.6.5/stages: Correct: it meets every")
+    assert "short of" in book.feedback["s02"][0]
+    assert "must be a list of stages" in book.feedback["s03"][-1]
+    assert grade.Course(name="x", assessed=("E13.6.5",)).columns == (("E13.6.5", "stages"),)

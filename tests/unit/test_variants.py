@@ -28,8 +28,12 @@ from rocketlib.exercises import (
 from rocketlib.exercises.model import Part
 from rocketlib.exercises.registry import solution
 from rocketlib.exercises.variants import MAX_TRIES, draw_variant, render
+from rocketlib.staging import optimal_staging
 
 PARAMETERISED = [i for i, e in EXERCISES.items() if e.parameters]
+# an open design has no answer to lie in a range: its variants are proven feasible below
+DESIGNS = [i for i, e in EXERCISES.items() if any(p.kind == "vehicle design" for p in e.parts)]
+ANSWERED = [i for i in PARAMETERISED if i not in DESIGNS]
 FIXED = [i for i, e in EXERCISES.items() if not e.parameters]
 COURSE_KEY = "test course key"
 
@@ -168,7 +172,7 @@ def test_every_value_of_a_small_grid_is_drawn_ends_included():
 # Every variant is physical, and graded against its own numbers
 # ---------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("exercise_id", PARAMETERISED)
+@pytest.mark.parametrize("exercise_id", ANSWERED)
 def test_1000_variants_solve_and_answer_in_the_stated_range(exercise_id):
     e = EXERCISES[exercise_id]
     assert set(e.answer_range) == set(e.part_names)
@@ -180,7 +184,7 @@ def test_1000_variants_solve_and_answer_in_the_stated_range(exercise_id):
                 exercise_id, dict(variant(exercise_id, seed).values), name, value)
 
 
-@pytest.mark.parametrize("exercise_id", PARAMETERISED)
+@pytest.mark.parametrize("exercise_id", ANSWERED)
 def test_200_variants_grade_the_reference_right_and_a_perturbed_answer_wrong(exercise_id):
     e = EXERCISES[exercise_id]
     default = solution(exercise_id)
@@ -208,11 +212,48 @@ def test_an_exercise_without_parameters_has_one_variant(exercise_id):
     assert e.statement(seed) == e.statement() == e.question
 
 
+def _lightest_design(values):
+    """E13.6.5's variant met: the optimal three stages (Eqs. 13.86-13.88) at 450 s and
+    eps = 0.10, the best the statement allows, as a design (idle stages left out)."""
+    best = optimal_staging(values["delta_v_kms"] * 1e3, isp=[450.0] * 3,
+                           structural_ratio=[0.10] * 3, payload_mass=values["payload_mass"])
+    return [{"isp": 450.0, "propellant_mass": float(mp), "empty_mass": float(me)}
+            for mp, me in zip(best.propellant_masses, best.empty_masses, strict=True) if mp > 0]
+
+
+def test_every_variant_of_the_open_design_is_feasible_and_no_giveaway():
+    e = EXERCISES["E13.6.5"]
+    assert DESIGNS == ["E13.6.5"]
+    graded_apart = 0
+    for seed in [None, *seeds("E13.6.5", 1000)]:
+        values = dict(variant("E13.6.5", seed).values)
+        design = _lightest_design(values)
+        limit = values["max_mass_t"] * 1e3
+        liftoff = values["payload_mass"] + sum(s["propellant_mass"] + s["empty_mass"]
+                                               for s in design)
+        # the statement's promise: room to spare, yet not every vehicle passes
+        assert 0.6 * limit <= liftoff <= 0.9 * limit, (seed, values)
+        result = check("E13.6.5", design, seed=seed)
+        assert result.correct, (seed, values, str(result))
+        # 1 % less propellant in every stage falls short of the speed, and says so
+        short = [{**s, "propellant_mass": 0.99 * s["propellant_mass"]} for s in design]
+        assert "short of" in str(check("E13.6.5", short, seed=seed)), seed
+        # the same vehicle at the limit's 1.12 times its mass is refused for its mass
+        heavy = [{**s, "propellant_mass": s["propellant_mass"] * 1.12 * limit / liftoff,
+                  "empty_mass": s["empty_mass"] * 1.12 * limit / liftoff} for s in design]
+        assert "over the limit" in str(check("E13.6.5", heavy, seed=seed)), seed
+        if seed is not None and not check("E13.6.5", _lightest_design(
+                dict(variant("E13.6.5").values)), seed=seed).correct:
+            graded_apart += 1  # the book's vehicle is not every student's
+        assert f"no more than {values['max_mass_t']:.0f} t at lift-off" in e.statement(seed)
+    assert graded_apart > 500
+
+
 # ---------------------------------------------------------------------------------------------
 # The default variant is the book's
 # ---------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("exercise_id", PARAMETERISED)
+@pytest.mark.parametrize("exercise_id", ANSWERED)
 def test_default_variant_is_the_printed_statement(exercise_id):
     e = EXERCISES[exercise_id]
     defaults = {p.name: p.default for p in e.parameters}
