@@ -181,7 +181,7 @@ def _e13_2_2():
     ),
 )
 def _e13_2_3(*, altitude_km, gamma_deg, rate):
-    from scipy.optimize import brentq  # on use: checking the other exercises needs no scipy
+    from scipy.optimize import brentq  # on use: the catalogue itself imports no scipy
 
     h = altitude_km * 1e3
 
@@ -1298,11 +1298,20 @@ _OPEN_DESIGN = StagedVehicleRequirement(payload_mass=1.0, delta_v=1.0, max_lifto
 
 
 def _lightest_open_design(values):
-    """Lift-off mass of the lightest vehicle for E13.6.5's variant ``values`` [kg]."""
+    """Lift-off mass of the lightest vehicle for E13.6.5's variant ``values`` [kg].
+
+    Its stages are alike (the best Isp, the least structural ratio, as many as allowed), and
+    for alike stages the optimum of Section 13.6 is Section 13.5's restricted staging: each
+    stage the same mass ratio, n = exp(dv / (N c)), Eq. (13.39), and the payload ratio of
+    Eq. (13.38) inverted; the lift-off mass is m_PL ((1 + lambda) / lambda)^N. In closed form,
+    so the registry's check of the book's variant needs no root search.
+    """
     t = _OPEN_DESIGN
-    return optimal_staging(values["delta_v_kms"] * 1e3, isp=[t.isp_range[1]] * t.max_stages,
-                           structural_ratio=[t.min_structural_ratio] * t.max_stages,
-                           payload_mass=values["payload_mass"]).total_mass
+    n = math.exp(values["delta_v_kms"] * 1e3 / (t.max_stages * t.isp_range[1] * G0))
+    if n * t.min_structural_ratio >= 1:
+        return math.inf  # no stage this light reaches that mass ratio with a payload on top
+    lam = payload_ratio(n, t.min_structural_ratio)
+    return values["payload_mass"] * ((1 + lam) / lam) ** t.max_stages
 
 
 @exercise(

@@ -83,3 +83,49 @@ def test_the_page_carries_the_course_key_or_the_practice_key():
     course = answers.course_of(config, "1.0.0")
     assert (course["key"], course["name"], course["assessed"]) == ("k2027", "AE 4301", ["P13.3"])
     assert course["id"] != practice["id"] and "k2027" not in course["id"]
+
+
+def test_an_open_design_is_read_row_by_row():
+    # two stages of 450 s by hand: stage 2 carries 5 t, stage 1 the rest; the rocket equation
+    # gives each stage's speed, c ln(m0/mf), Eq. (13.28)
+    import math
+
+    from rocketlib import G0
+
+    stages = [{"isp": "450", "propellant_mass": "40000", "empty_mass": "4445"},
+              {"isp": "450", "propellant_mass": "12000", "empty_mass": "1334"}]
+    (part,) = _check("E13.6.5", {"stages": [stages, ""]}, student="")["parts"].values()
+    m2 = 5000 + 12000 + 1334
+    m1 = m2 + 40000 + 4445
+    speed = 450 * G0 * (math.log(m1 / (m1 - 40000)) + math.log(m2 / (m2 - 12000)))
+    assert speed > 9000 and m1 <= 70e3  # the book's variant: 9.0 km/s, at most 70 t
+    assert part["verdict"] == "correct", part
+    assert part["value"] == [{k: float(v) for k, v in s.items()} for s in stages]
+    stages[1]["empty_mass"] = "lots"
+    (part,) = _check("E13.6.5", {"stages": [stages, ""]}, student="")["parts"].values()
+    assert part["verdict"] == "invalid" and part["message"].startswith("stage 2, empty mass")
+    (part,) = _check("E13.6.5", {"stages": [[], ""]}, student="")["parts"].values()
+    assert part["verdict"] == "invalid"
+    html = answers._box(EXERCISES["E13.6.5"], assessed=False)
+    assert html.count('data-answer="E13.6.5"') == 3 * 3  # three stages of three fields
+
+
+def test_the_exercises_import_without_scipy_or_matplotlib():
+    # what keeps a first check light in the browser: the page's Python loads numpy only, and
+    # scipy when a solver first needs it (worker.js); matplotlib never
+    import subprocess
+    import sys
+
+    code = """
+import sys
+class Absent:
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("scipy", "matplotlib", "ambiance"):
+            raise ModuleNotFoundError(f"No module named {name!r}")
+sys.meta_path.insert(0, Absent())
+from rocketlib.exercises import EXERCISES, check
+print(check("E13.4.1", {"propellant_fraction": 0.6}).parts[0].message.split()[0])
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-800:]
+    assert done.stdout.split() == ["Not"]

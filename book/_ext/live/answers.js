@@ -51,8 +51,34 @@
   }
 
   // --- one box's verdicts -----------------------------------------------------------------
-  const inputs = (box) => [...box.querySelectorAll("[data-answer]")];
+  // a part's first input stands for it; an open design's part has a row of inputs per stage
+  const inputs = (box) => {
+    const seen = new Set();
+    return [...box.querySelectorAll("input[data-answer]")]
+      .filter((input) => !seen.has(input.dataset.part) && seen.add(input.dataset.part));
+  };
   const partOf = (input) => input.dataset.part;
+  const fields = (box, input) =>
+    [...box.querySelectorAll(`input[data-part="${input.dataset.part}"][data-field]`)];
+  function given(box, input) { // what the reader gave for a part, as host.py takes it, or null
+    if (!("field" in input.dataset)) {
+      return input.value.trim() ? [input.value, unitOf(box, input)] : null;
+    }
+    const rows = new Map();
+    fields(box, input).forEach((f) => {
+      if (!rows.has(f.dataset.stage)) rows.set(f.dataset.stage, {});
+      rows.get(f.dataset.stage)[f.dataset.field] = f.value;
+    });
+    const filled = [...rows.values()].filter((row) => Object.values(row).some((v) => v.trim()));
+    return filled.length ? [filled, ""] : null;
+  }
+  function fill(box, input, value) { // a kept answer back into its inputs
+    if (!("field" in input.dataset)) { input.value = value === undefined ? "" : String(value); return; }
+    fields(box, input).forEach((f) => {
+      const stage = (value || [])[Number(f.dataset.stage) - 1];
+      f.value = stage && f.dataset.field in stage ? String(stage[f.dataset.field]) : "";
+    });
+  }
   const unitOf = (box, input) => {
     const select = box.querySelector(`select[data-unit-for="${input.dataset.answer}"]`);
     return select ? select.value : input.dataset.unit;
@@ -70,7 +96,7 @@
     const last = new Map(answers().map((a) => [`${a.exercise}/${a.part}`, a]));
     boxes.forEach((box) => inputs(box).forEach((input) => {
       const a = last.get(`${box.dataset.exercise}/${partOf(input)}`);
-      input.value = a ? String(a.value) : "";
+      fill(box, input, a ? a.value : undefined);
       const select = box.querySelector(`select[data-unit-for="${input.dataset.answer}"]`);
       if (select && a && a.unit) select.value = a.unit;
       verdict(box, input, a ? { verdict: a.verdict, message: a.message } : null);
@@ -163,18 +189,19 @@
     const box = event.currentTarget;
     if (live.servedAsFile) { status(box, live.NEEDS_SERVER); return; }
     if (waiting) { status(box, "One check at a time: wait for the one running."); return; }
-    const given = {};
+    const answered = {};
     inputs(box).forEach((input) => {
-      if (input.value.trim()) given[partOf(input)] = [input.value, unitOf(box, input)];
+      const value = given(box, input);
+      if (value) answered[partOf(input)] = value;
       else verdict(box, input, null);
     });
-    if (!Object.keys(given).length) { status(box, "Type an answer first."); return; }
+    if (!Object.keys(answered).length) { status(box, "Type an answer first."); return; }
     if (student && showQuestions()) ask({ type: "statements", ids: course.ids }); // theirs first
     waiting = box;
     asked = performance.now();
     box.querySelector("[data-check]").disabled = true;
     status(box, live.started() ? "Checking…" : "Starting Python in your browser…");
-    ask({ type: "check", exercise: box.dataset.exercise, answers: given });
+    ask({ type: "check", exercise: box.dataset.exercise, answers: answered });
   }
 
   function download() {

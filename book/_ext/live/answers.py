@@ -33,6 +33,7 @@ from docutils import nodes
 from sphinx.util import logging
 
 from rocketlib.exercises import EXERCISES, UNITS
+from rocketlib.exercises.model import VEHICLE_DESIGN
 
 logger = logging.getLogger(__name__)
 
@@ -75,12 +76,46 @@ def _units(part):
     return [part.unit] + [u for u, (d, _) in UNITS.items() if d == dimension and u != part.unit]
 
 
+_STAGE_FIELDS = (("isp", "Isp", "s"), ("propellant_mass", "propellant", "kg"),
+                 ("empty_mass", "empty mass", "kg"))
+
+
+def _design_table(exercise, part, name, field):
+    """The inputs of a design part: a row per stage (at most the requirement's number)."""
+    e = html.escape
+    stages = _requirement(exercise, part).max_stages  # the same in every variant
+    head = "".join(f"<th scope='col'>{e(label)} [{unit}]</th>" for _, label, unit in _STAGE_FIELDS)
+    rows = []
+    for stage in range(1, stages + 1):
+        cells = "".join(
+            f'<td><input type="text" id="{field}-{stage}-{key}" data-answer="{e(name)}" '
+            f'data-part="{e(part.name)}" data-stage="{stage}" data-field="{key}" '
+            f'inputmode="decimal" autocomplete="off" spellcheck="false" '
+            f'aria-label="stage {stage}, {e(label)} in {unit}"></td>'
+            for key, label, unit in _STAGE_FIELDS)
+        rows.append(f"<tr><th scope='row'>{stage}</th>{cells}</tr>")
+    return (f'<div class="rl-answer rl-design"><p class="rl-design-head">Your {e(part.quantity)}: '
+            f"up to {stages} stages, stage 1 (the bottom) first; leave the rows you do not "
+            f'use empty.</p><table><thead><tr><th scope="col">stage</th>{head}</tr></thead>'
+            f'<tbody>{"".join(rows)}</tbody></table>'
+            f'<span class="rl-verdict" data-verdict="{e(name)}" role="status"></span></div>')
+
+
+def _requirement(exercise, part):
+    from rocketlib.exercises.registry import solution
+
+    return solution(exercise.id)[part.name]
+
+
 def _box(exercise, assessed):
     e = html.escape
     rows = []
     for part in exercise.parts:
         name = exercise.id if len(exercise.parts) == 1 else f"{exercise.id}/{part.name}"
         field = f"rl-{exercise.id}-{part.name}".replace(".", "-")
+        if part.kind == VEHICLE_DESIGN:
+            rows.append(_design_table(exercise, part, name, field))
+            continue
         units = _units(part)
         what = part.quantity + (" (a whole number)" if part.integer else
                                 "" if units else " (a pure number)")

@@ -15,9 +15,29 @@ kernel and no second implementation of any explorer: only this table of clients.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
+import sys
 import time
+
+
+def _importing(method):
+    """``method``, which on ModuleNotFoundError first forgets the modules it imported half-way
+    (a registry filled in part would refuse its exercises the next time): the worker loads
+    the missing package and calls again."""
+
+    @functools.wraps(method)
+    def call(*args):
+        before = set(sys.modules)
+        try:
+            return method(*args)
+        except ModuleNotFoundError:
+            for name in set(sys.modules) - before:
+                del sys.modules[name]
+            raise
+
+    return call
 
 
 class Host:
@@ -52,6 +72,7 @@ class Host:
                 items.append({"kind": kind, "text": value})
         return json.dumps({"outputs": items, "ran": ran}), images
 
+    @_importing
     def statements(self, ids_json, course_key, student_id):
         """The questions of exercises ``ids`` as the student ``student_id`` reads them.
 
@@ -67,25 +88,35 @@ class Host:
             shown[exercise_id] = {"seed": str(seed), "text": exercise.statement(seed)}
         return json.dumps(shown)
 
+    @_importing
     def check(self, exercise_id, answers_json, course_key, student_id):
         """Check the answers typed into an exercise's boxes: ``{part: [text, unit]}``.
 
-        Each part is checked on its own, against the student's variant when ``student_id``
+        A design part (an open design exercise) gives ``[{field: text}]``, a stage per row
+        the reader filled in. Each part is checked on its own, against the student's variant
+        when ``student_id``
         is given (else the book's). Returns JSON ``{"seed", "parts": {part: {"verdict":
         "correct" | "wrong" | "recorded" | "invalid", "message", "value"}}}``: "invalid" is
         text that is no number, which the page does not count as an answer.
         """
-        from rocketlib.exercises import check, seed_for
+        from rocketlib.exercises import EXERCISES, check, seed_for
+        from rocketlib.exercises.model import VEHICLE_DESIGN
 
         seed = (seed_for(course_key=course_key, student_id=student_id, exercise_id=exercise_id)
                 if student_id else None)
+        designs = {p.name for p in EXERCISES[exercise_id].parts if p.kind == VEHICLE_DESIGN}
         parts = {}
         for part, (text, unit) in json.loads(answers_json).items():
-            value = _number(text)
+            value = _design(text) if part in designs else _number(text)
             if isinstance(value, str):
                 parts[part] = {"verdict": "invalid", "message": value, "value": None}
                 continue
-            verdict = check(exercise_id, {part: (value, unit or None)}, seed=seed).parts[0]
+            given = value if part in designs else (value, unit or None)
+            try:
+                verdict = check(exercise_id, {part: given}, seed=seed).parts[0]
+            except ValueError as error:  # a design's form (a stage's mass not positive...)
+                parts[part] = {"verdict": "invalid", "message": str(error), "value": None}
+                continue
             recorded = verdict.message.startswith("Recorded")  # an assessed exercise
             parts[part] = {"verdict": "recorded" if recorded else
                            "correct" if verdict.correct else "wrong",
@@ -129,6 +160,20 @@ class Host:
         explorer = self.clients.pop(client, None)
         if explorer is not None:
             explorer.figure.clear()
+
+
+def _design(rows):
+    """The stages a reader typed (``[{"isp": text, ...}]``), or a str saying what is wrong."""
+    stages = []
+    for number, row in enumerate(rows, start=1):
+        stage = {}
+        for key, text in row.items():
+            value = _number(text)
+            if isinstance(value, str):
+                return f"stage {number}, {key.replace('_', ' ')}: {value}"
+            stage[key] = value
+        stages.append(stage)
+    return stages or "Fill in at least one stage."
 
 
 def _number(text):

@@ -45,6 +45,7 @@ from __future__ import annotations
 import argparse
 import ast
 import base64
+import gzip
 import hashlib
 import io
 import json
@@ -461,6 +462,31 @@ def stamp(dest: Path) -> dict:
     return manifest
 
 
+# The core files the live worker fetches as gzip (a fifth to a third of their size; the page
+# unpacks them with the browser's own DecompressionStream): JupyterLite, which loads the same
+# runtime, and Node take the plain files, which stay beside them.
+GZIPPED = ("pyodide.asm.wasm", "pyodide.asm.js")
+
+
+def _gzipped(pyodide_dir: Path) -> dict:
+    """Write ``<name>.gz`` beside each file of :data:`GZIPPED`; the manifest's entry for them.
+
+    The entry maps the plain file to its ``.gz`` and to the pinned sha256 of the plain file
+    (pins.toml), which the worker checks after unpacking: the ``.gz`` is ours, the bytes it
+    unpacks to are the official ones or are refused. Deterministic (no name, no time).
+    """
+    entries = {}
+    for name in GZIPPED:
+        data = (pyodide_dir / name).read_bytes()
+        _check(pyodide_dir / name, PINS["pyodide"]["files"][name], name)
+        with open(pyodide_dir / f"{name}.gz", "wb") as raw, \
+                gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0, compresslevel=9) as z:
+            z.write(data)
+        entries[f"pyodide/{name}"] = {"gz": f"pyodide/{name}.gz",
+                                      "sha256": PINS["pyodide"]["files"][name]}
+    return entries
+
+
 def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
     """Copy the verified closure into ``dest`` (pyodide/ and wheels/) and describe it.
 
@@ -482,6 +508,7 @@ def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
     for name in PINS["pyodide"]["files"]:
         if name != "pyodide-lock.json":
             shutil.copy2(CACHE / "core" / name, pyodide_dir / name)
+    compressed = _gzipped(pyodide_dir)
     for key in shipped:
         shutil.copy2(CACHE / "packages" / official["packages"][key]["file_name"], pyodide_dir)
     # The shipped lock lists just what is shipped, so a missing package fails at once.
@@ -503,6 +530,7 @@ def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
         "lite_wheels": lite_wheels,
         **({"test_wheels": test_wheels} if tests else {}),
         **({"assessed": sorted(assessed)} if assessed else {}),
+        "compressed": compressed,
     }
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["fontcache"] = _font_cache(dest, official)

@@ -42,6 +42,7 @@ const sums = new Map(); // URL of a package file -> its sha256 (base64), from th
 // browser checks what comes from the network, this checks what comes from the cache.
 async function cachedFetch(resource, options = {}) {
   const url = new URL(resource instanceof Request ? resource.url : resource, base);
+  if (gzipped.has(url.href)) return unzipped(url.href, options);
   if (!cache || !url.href.startsWith(base.href)) return networkFetch(resource, options);
   const expected = (options.integrity || "").replace(/^sha256-/, "") || sums.get(url.href);
   const hit = await cache.match(url.href);
@@ -53,6 +54,24 @@ async function cachedFetch(resource, options = {}) {
     expected ? { ...options, integrity: `sha256-${expected}` } : options);
   if (response.ok) await cache.put(url.href, response.clone());
   return response;
+}
+
+// The runtime's two largest files (pyodide.asm.wasm and .js) come as gzip, a fraction of their
+// size (runtime.py, GZIPPED): unpacked here by the browser's own DecompressionStream, and used
+// only if the bytes are the official ones (the sha256 pins.toml gives the plain file).
+const gzipped = new Map(); // URL of the plain file -> {gz: its URL, sha256: hex}
+async function unzipped(href, options) {
+  const { gz, sha256: hex } = gzipped.get(href);
+  const packed = await cachedFetch(gz, options);
+  if (!packed.ok) return packed;
+  const bytes = await new Response(packed.body.pipeThrough(new DecompressionStream("gzip")))
+    .arrayBuffer();
+  const digest = new Uint8Array(await crypto.subtle.digest("SHA-256", bytes));
+  if ([...digest].map((b) => b.toString(16).padStart(2, "0")).join("") !== hex) {
+    throw new Error(`${href.split("/").pop()} is not the official file (sha256 differs)`);
+  }
+  const type = href.endsWith(".wasm") ? "application/wasm" : "text/javascript";
+  return new Response(bytes, { headers: { "Content-Type": type } });
 }
 
 async function manifestAndCache() {
@@ -94,6 +113,9 @@ const stages = new Map(); // "check" | "draw" -> the promise of its timing
 async function boot() {
   const t0 = performance.now();
   manifest = await manifestAndCache();
+  for (const [plain, entry] of Object.entries(manifest.compressed || {})) {
+    gzipped.set(new URL(plain, base).href, { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
+  }
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
   progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
   const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
@@ -252,8 +274,8 @@ async function run({ id, program, index, code }) {
 
 // An exercise's questions for one student, and the check of the answers in its boxes. A
 // check loads numpy only; a solver that imports more (scipy's brentq, ambiance) fails with
-// ModuleNotFoundError, and the package of that module is loaded (by its name in the lock,
-// with the lock's sha256) and the call made again.
+// ModuleNotFoundError (host.py forgets what it imported half-way), and the package of that
+// module is loaded (by its name in the lock, with the lock's sha256) and the call made again.
 async function python(call) {
   for (;;) {
     const result = call();
