@@ -783,11 +783,10 @@ def _check(browser, box, answers):
         if unit:
             Select(box.find_element(By.CSS_SELECTOR, f'select[data-unit-for="{name}"]')) \
                 .select_by_visible_text(unit)
-    before = box.get_attribute("data-check-ms")
+    before = box.get_attribute("data-checks")
     _click(browser, box.find_element(By.CSS_SELECTOR, "button[data-check]"))
     WebDriverWait(browser, 120, poll_frequency=0.05).until(
-        lambda d: box.get_attribute("data-check-ms") != before
-        or "could not" in box.text)
+        lambda d: box.get_attribute("data-checks") != before)
     return {name: box.find_element(By.CSS_SELECTOR, f'[data-verdict="{name}"]').text
             for name in answers}
 

@@ -144,6 +144,7 @@
         return;
       }
       box.dataset.checkMs = String(Math.round(performance.now() - asked));
+      box.dataset.checks = String(Number(box.dataset.checks || 0) + 1); // for tests to wait on
       box.dataset.checkTiming = JSON.stringify(timing);
       status(box, shown ? "" : "Type an answer first.");
     },
@@ -152,6 +153,7 @@
       waiting = null;
       if (box) {
         box.querySelector("[data-check]").disabled = false;
+        box.dataset.checks = String(Number(box.dataset.checks || 0) + 1);
         status(box, `The check could not run: ${text}`);
       } else barStatus.textContent = `Your numbers could not be drawn: ${text}`;
     },
