@@ -815,8 +815,14 @@ def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path)
     browser.execute_cdp_cmd("Page.setDownloadBehavior",
                             {"behavior": "allow", "downloadPath": str(tmp_path)})
     browser.get(server + ANSWERS_PAGE)
+    # nothing kept from the tests before: no answers, and no runtime in Cache Storage (what a
+    # check loads is read off the server's log below)
     browser.execute_script("localStorage.clear();")
+    browser.execute_async_script("const done = arguments[0]; caches.keys().then((names) => "
+                                 "Promise.all(names.map((n) => caches.delete(n)))).then(done);")
+    browser.execute_cdp_cmd("Network.clearBrowserCache", {})  # and none in the HTTP cache
     browser.refresh()
+    PrefixHandler.requests.clear()
     ident = browser.find_element(By.CSS_SELECTOR, "input[data-student-id]")
     assert ident.is_displayed(), "the student bar stays hidden: answers.js did not run"
     exercise = EXERCISES["E13.4.1"]

@@ -42,6 +42,11 @@ const sums = new Map(); // URL of a package file -> its sha256 (base64), from th
 // browser checks what comes from the network, this checks what comes from the cache.
 async function cachedFetch(resource, options = {}) {
   const url = new URL(resource instanceof Request ? resource.url : resource, base);
+  if (prefetched.has(url.href)) { // read (and checked) while Python started
+    const bytes = await prefetched.get(url.href);
+    prefetched.delete(url.href);
+    if (bytes) return new Response(bytes);
+  }
   if (gzipped.has(url.href)) return unzipped(url.href, options);
   if (!cache || !url.href.startsWith(base.href)) return networkFetch(resource, options);
   const expected = (options.integrity || "").replace(/^sha256-/, "") || sums.get(url.href);
@@ -60,6 +65,7 @@ async function cachedFetch(resource, options = {}) {
 // size (runtime.py, GZIPPED): unpacked here by the browser's own DecompressionStream, and used
 // only if the bytes are the official ones (the sha256 pins.toml gives the plain file).
 const gzipped = new Map(); // URL of the plain file -> {gz: its URL, sha256: hex}
+const prefetched = new Map(); // URL -> the promise of its checked bytes (boot, below)
 async function unzipped(href, options) {
   const { gz, sha256: hex } = gzipped.get(href);
   const packed = await cachedFetch(gz, options);
@@ -110,13 +116,32 @@ let manifest = null;
 let later = null; // files fetched while Python starts
 const stages = new Map(); // "check" | "draw" -> the promise of its timing
 
-async function boot() {
+// The package files of a stage (runtime.py's bytecode.load, with the lock's sha256; all of
+// them for "draw", numpy's closure for "check"): their URLs, each sha256 noted in `sums`.
+function stageFiles(kind) {
+  const checks = new Set(manifest.check || []);
+  const entries = (manifest.bytecode ? manifest.bytecode.load : [])
+    .filter((p) => kind !== "check" || checks.has(p.name));
+  for (const { file, sha256: hex } of entries) {
+    sums.set(new URL(`pyodide/${file}`, base).href,
+      btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
+  }
+  return { entries, wheels: manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href) };
+}
+
+async function boot(kind) {
   const t0 = performance.now();
   manifest = await manifestAndCache();
   for (const [plain, entry] of Object.entries(manifest.compressed || {})) {
     gzipped.set(new URL(plain, base).href, { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
   }
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
+  // the first stage's package files are read (from the browser's cache, or the network) and
+  // checked while Python starts, not after it
+  const { entries, wheels } = stageFiles(kind);
+  for (const href of entries.map(({ file }) => new URL(`pyodide/${file}`, base).href).concat(wheels)) {
+    prefetched.set(href, cachedFetch(href).then((r) => (r.ok ? r.arrayBuffer() : null), () => null));
+  }
   progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
   const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
   later = {
@@ -162,15 +187,11 @@ async function load(kind) {
   // packages it never imports to draw), or else the closure, by name; a check takes only
   // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy) loads by name only,
   // and first: the packages loaded by URL do not wait for what they link to.
-  const checks = new Set(manifest.check || []);
-  const entries = (manifest.bytecode ? manifest.bytecode.load : [])
-    .filter((p) => kind !== "check" || checks.has(p.name));
+  const { entries } = stageFiles(kind);
   const libraries = entries.filter((p) => p.library).map((p) => p.library);
-  const load = manifest.bytecode ? entries.filter((p) => !p.library).map(({ file, sha256: hex }) => {
-    const url = new URL(`pyodide/${file}`, base).href;
-    sums.set(url, btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
-    return url;
-  }) : (kind === "check" ? [...checks] : manifest.packages);
+  const load = manifest.bytecode
+    ? entries.filter((p) => !p.library).map(({ file }) => new URL(`pyodide/${file}`, base).href)
+    : (kind === "check" ? [...(manifest.check || [])] : manifest.packages);
   let loaded = 0;
   const total = libraries.length + load.length + manifest.wheels.length;
   const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, `Loading ${what}`); };
@@ -206,7 +227,7 @@ const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
 // The stages up to `kind`, each started once; their timing, and whether all had run before.
 async function start(kind) {
   const warm = stages.has(kind);
-  if (!stages.has("boot")) stages.set("boot", boot());
+  if (!stages.has("boot")) stages.set("boot", boot(kind));
   const timing = { ...(await stages.get("boot")) };
   for (const stage of kind === "draw" ? ["check", "draw"] : ["check"]) {
     if (stage === "check" && kind === "draw" && !stages.has("check")) continue; // one load
