@@ -6,11 +6,11 @@ made: the reference answer of the student's own variant (right), that answer tim
 expected gradebook is written from those rules, not from the grader's output.
 """
 
-import csv
 import json
 import math
 
 import pytest
+from gradebook import assert_gradebook, rows
 
 from rocketlib import grade
 from rocketlib.exercises import check, seed_for
@@ -102,20 +102,10 @@ def graded(tmp_path_factory):
     return folder, book, out, expected
 
 
-def rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
 def test_the_gradebook_cell_by_cell(graded):
     _, _, out, expected = graded
-    table = {row["student_id"]: row for row in rows(out / "gradebook.csv")}
-    assert sorted(table) == STUDENTS
-    for student, points in expected.items():
-        for (exercise, part), point in points.items():
-            assert table[student][f"{exercise}/{part}"] == str(point), (student, exercise, part)
-        assert table[student]["total"] == str(sum(points.values())), student
-        assert table[student]["max"] == "4"
+    table = assert_gradebook(out / "gradebook.csv", expected, STUDENTS)
+    assert {row["max"] for row in table.values()} == {"4"}
 
 
 def test_every_file_is_in_the_summary_with_its_fate(graded):

@@ -8,7 +8,6 @@ expected gradebook follows from how each notebook was written, not from the grad
 The limits are small (a few seconds, 768 MiB) to keep the run short.
 """
 
-import csv
 import json
 import shutil
 import socket
@@ -17,6 +16,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from gradebook import assert_gradebook, rows
 
 from rocketlib import grade, grade_notebooks
 from rocketlib.exercises import EXERCISES, seed_for
@@ -146,11 +146,6 @@ def graded(tmp_path_factory):
     listener.close()
 
 
-def rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
 def summary_of(folder, out):
     return {Path(row["file"]).relative_to(folder).as_posix(): row
             for row in rows(out / "summary.csv")}
@@ -158,12 +153,7 @@ def summary_of(folder, out):
 
 def test_the_gradebook_cell_by_cell(graded):
     _, out, expected, *_ = graded
-    table = {row["student_id"]: row for row in rows(out / "gradebook.csv")}
-    assert sorted(table) == STUDENTS
-    for student, points in expected.items():
-        for (exercise, part), point in points.items():
-            assert table[student][f"{exercise}/{part}"] == str(point), (student, exercise, part)
-        assert table[student]["total"] == str(sum(points.values())), student
+    assert_gradebook(out / "gradebook.csv", expected, STUDENTS)
 
 
 def test_every_notebook_is_in_the_summary_with_its_reason(graded):
