@@ -6,6 +6,8 @@ parts:
       - file: book/13_2_equations_of_motion
       - file: book/13_3_thrust_equation
       - file: book/13_4_rocket_performance
+        sections:
+          - file: book/13_4b_gravity_turn
       - file: book/13_5_restricted_staging
       - file: book/13_6_optimal_staging
       - file: book/summary

@@ -45,7 +45,7 @@ from rocketlib.widgets import EXPLORERS
 ROOT = Path(__file__).resolve().parents[1]
 
 HTML = ROOT / "_build" / "html"
-PAGES = {"fig-13-3": "book/13_4_rocket_performance.html",
+PAGES = {"fig-13-3": "book/13_4b_gravity_turn.html",
          "fig-13-4": "book/13_5_restricted_staging.html",
          "fig-13-8": "book/13_5_restricted_staging.html"}
 # Times each move from its key to the image it brought (both pages swap the image's src).

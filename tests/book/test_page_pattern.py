@@ -24,6 +24,7 @@ PAGES = [
     "13_2_equations_of_motion",
     "13_3_thrust_equation",
     "13_4_rocket_performance",
+    "13_4b_gravity_turn",
     "13_5_restricted_staging",
     "13_6_optimal_staging",
     "to_orbit",

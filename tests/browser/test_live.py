@@ -64,7 +64,7 @@ axe.run({include: [...document.querySelectorAll('.live-figure, .live-cell, .live
     .map((v) => ({id: v.id, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5)}))),
         (error) => done([{id: 'axe failed', nodes: [String(error)]}]));
 """
-PAGES = {"13.3": "book/13_4_rocket_performance.html", "13.4": "book/13_5_restricted_staging.html",
+PAGES = {"13.3": "book/13_4b_gravity_turn.html", "13.4": "book/13_5_restricted_staging.html",
          "13.8": "book/13_5_restricted_staging.html"}
 NUMBERS = {live.number: figure_id for figure_id, live in EXPLORERS.items()}
 ALL = bool(os.environ.get("LIVE_ALL"))

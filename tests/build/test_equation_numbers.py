@@ -2,8 +2,9 @@
 
 Run by `make test` after `make book` (book/_ext/chapter_numbers.py makes a label such as
 ``13.38`` the number shown). The sections of the chapter hold these equations: 13.2 holds
-(13.1)-(13.8), 13.3 holds (13.9)-(13.21), 13.4 (13.22)-(13.27), 13.5 (13.28)-(13.61) and
-13.6 (13.62)-(13.93). Every one of them must be shown as "(13.k)" on its page and on no
+(13.1)-(13.8), 13.3 holds (13.9)-(13.21), 13.4 (13.22)-(13.27) on its first page (its second,
+the gravity turn's, shows only Example 13.3's own (e)-(j)), 13.5 (13.28)-(13.61) and 13.6
+(13.62)-(13.93). Every one of them must be shown as "(13.k)" on its page and on no
 other, and every reference to an equation must read like the chapter's, "(13.k)" or a
 worked example's "(b)", never a Sphinx counter "(1)".
 """
@@ -21,6 +22,7 @@ PAGES = {
     "13_2_equations_of_motion.html": range(1, 9),
     "13_3_thrust_equation.html": range(9, 22),
     "13_4_rocket_performance.html": range(22, 28),
+    "13_4b_gravity_turn.html": range(0),  # Example 13.3: its own (e)-(j), no (13.k)
     "13_5_restricted_staging.html": range(28, 62),
     "13_6_optimal_staging.html": range(62, 94),
 }
