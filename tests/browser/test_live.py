@@ -66,6 +66,7 @@ axe.run({include: [...document.querySelectorAll('.live-figure, .live-cell, .live
 """
 PAGES = {"13.3": "book/13_4b_gravity_turn.html", "13.4": "book/13_5_restricted_staging.html",
          "13.8": "book/13_5_restricted_staging.html"}
+EXAMPLE_13_2_PAGE = "book/13_4_rocket_performance.html"  # Section 13.4's first page
 NUMBERS = {live.number: figure_id for figure_id, live in EXPLORERS.items()}
 ALL = bool(os.environ.get("LIVE_ALL"))
 CHOSEN = list(NUMBERS) if ALL else ["13.3"]
@@ -718,7 +719,7 @@ def test_example_13_2_edited_and_run_in_place(browser, server):
     browser.get_log("performance")  # only this test's requests and console are checked below
     browser.get_log("browser")
     PrefixHandler.requests.clear()
-    browser.get(server + PAGES["13.3"])  # Section 13.4: Examples 13.1 to 13.3
+    browser.get(server + EXAMPLE_13_2_PAGE)  # Section 13.4, first page: Examples 13.1 and 13.2
     box, cell = _live_cell(browser, "THRUST_13_2 =")
     shown = cell.find_element(By.CSS_SELECTOR, ".cell_input").text
     _click(browser, box.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
@@ -741,7 +742,17 @@ def test_example_13_2_edited_and_run_in_place(browser, server):
     box2, cell2 = _live_cell(browser, "print(ex2.summary())")
     _click(browser, box2.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
     assert flight.summary().strip() in _run_cell(browser, box2, cell2).text
-    # a figure: Fig. 13.3's cell, run as the book has it
+    # an error is one line, and Reset brings the book's code and output back
+    assert "NameError (line 1)" in _run_cell(browser, box2, cell2, "not_defined").text
+    if AXE.exists():  # the editors, their buttons and outputs
+        browser.execute_script(AXE.read_text())
+        assert browser.execute_async_script(RUN_AXE) == []
+    _click(browser, cell.find_element(By.CSS_SELECTOR, ".live-reset"))
+    assert editor.get_attribute("value") == original
+    assert not cell.find_element(By.CSS_SELECTOR, ".live-cell-output").is_displayed()
+    _only_the_book(browser, server)
+    # a figure: Fig. 13.3's cell, on the gravity-turn page, run as the book has it
+    browser.get(server + PAGES["13.3"])
     box3, cell3 = _live_cell(browser, "fig_13_3 = gravity_turn_figure(")
     _click(browser, box3.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
     output3 = _run_cell(browser, box3, cell3)
@@ -749,12 +760,4 @@ def test_example_13_2_edited_and_run_in_place(browser, server):
     WebDriverWait(browser, 10).until(lambda d: d.execute_script(
         "return arguments[0].complete && arguments[0].naturalWidth > 100;", image))
     assert not cell3.find_element(By.CSS_SELECTOR, ".cell_output").is_displayed()
-    # an error is one line, and Reset brings the book's code and output back
-    assert "NameError (line 1)" in _run_cell(browser, box3, cell3, "not_defined").text
-    if AXE.exists():  # the editors, their buttons and outputs
-        browser.execute_script(AXE.read_text())
-        assert browser.execute_async_script(RUN_AXE) == []
-    _click(browser, cell.find_element(By.CSS_SELECTOR, ".live-reset"))
-    assert editor.get_attribute("value") == original
-    assert not cell.find_element(By.CSS_SELECTOR, ".live-cell-output").is_displayed()
     _only_the_book(browser, server)
