@@ -25,9 +25,9 @@ XDIST := -n $(JOBS)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live bench-live-browser \
-	bench-answers-browser live-runtime test-pages serve-student pdf pdf-student test-pdf instructor-pack \
-	gradescope FORCE
+	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live \
+	bench-live-browser bench-answers-browser live-runtime test-classroom test-pages \
+	serve-student pdf pdf-student test-pdf instructor-pack gradescope FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
 # --require-hashes --no-deps: the lock is the complete closure, markers for every platform, and
@@ -128,6 +128,12 @@ endif
 # without a build. tests/build (the built book and the student edition), tests/browser and
 # tests/pdf need theirs, and run after it.
 SOURCE_TESTS := tests/unit tests/chapter tests/book
+# The classroom's tools run as an instructor runs them: notebooks graded each in a limited
+# subprocess (one of them loops until its time limit), the Gradescope zip's run_autograder on
+# a local tree, the instructor pack printed by Chromium. The slowest of the source tests:
+# `make test-classroom`, which .ci/run runs after `make test`, not `make unit`.
+CLASSROOM_TESTS := tests/unit/test_grade_notebooks.py tests/book/test_gradescope.py \
+	tests/book/test_instructor_pack_tool.py
 
 # The unit tests, and the numpydoc Examples of every rocketlib module run as doctests.
 # The live book's verified runtime in .cache/live (the book needs it too): fetched before the
@@ -137,7 +143,7 @@ live-runtime: $(STAMP)
 	-$(BIN)/python book/_ext/live/runtime.py fetch
 
 unit: $(STAMP) live-runtime
-	$(BIN)/python -m pytest $(XDIST) $(SOURCE_TESTS)
+	$(BIN)/python -m pytest $(XDIST) $(SOURCE_TESTS) $(addprefix --ignore=,$(CLASSROOM_TESTS))
 	$(BIN)/python -m pytest --doctest-modules rocketlib -q
 
 # Strict nbval: every stored text output of every notebook in book/ must match a fresh run
@@ -229,6 +235,9 @@ test-pages: book $(NPM_STAMP)
 # another OpenBLAS kernel. With the Pyodide run in `make test-live`, every stored output, glued
 # value and test has then met three other floating-point kernels. `.ci/run` runs it.
 PORTABLE := "NPY_DISABLE_CPU_FEATURES=X86_V3,X86_V4,AVX512_ICL,AVX512_SPR" "OPENBLAS_CORETYPE=Prescott"
+test-classroom: $(STAMP)
+	$(BIN)/python -m pytest $(XDIST) $(CLASSROOM_TESTS)
+
 test-portable: $(STAMP) live-runtime
 	@for setting in $(PORTABLE); do \
 		echo "== make unit nbval with $$setting"; \

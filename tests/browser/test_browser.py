@@ -71,8 +71,8 @@ PAGES = sorted(
 # (BOOK_ALL_PAGES=1, run by .ci/run) opens every page, in both themes and at phone size.
 SAMPLE = (
     "book/intro.html",  # the front page, and its links to the wheel and the notices
-    "book/13_4_rocket_performance.html",  # a chapter page: worked examples to edit and run, tables
-    "book/13_4b_gravity_turn.html",  # a chapter page: a live figure, its explorer
+    "book/13_4b_gravity_turn.html",  # a chapter page: worked examples to edit and run, a live
+    # figure and its explorer (the first 13.4 page and the others: BOOK_ALL_PAGES=1)
     "book/exercises_13_5.html",  # an exercise page: statements, hints, solutions
     "book/to_orbit.html",  # the capstone
     "book/printed_digits.html",  # numbers glued from other pages

@@ -21,7 +21,10 @@ checks the page's requests; ``make test-live`` (LIVE_ALL=1) runs all of them, it
 refusals and text alternatives too, and in JupyterLite: Run All on every notebook (each
 opened from its page's launcher; no error output, the exercises' solutions pass ``check``),
 a slider of an explorer there redrawing its figure, and the notice that a copy the reader
-saved from an older version of a notebook is not the book's (the copy is kept).
+saved from an older version of a notebook is not the book's (the copy is kept). It also runs
+the exercises' answer boxes from a student's id to the grader: their numbers, verdicts right
+and wrong, what a check loads, a reload, and the downloaded file graded by
+``python -m rocketlib.grade``.
 """
 
 import http.server
@@ -801,6 +804,7 @@ def _packages():
             if "/_static/live/pyodide/" in p and p.split("?")[0].endswith((".whl", ".zip"))]
 
 
+@needs_all  # in make test-live: make test's five minutes hold the boxes' build and host tests
 def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path):
     """An id gives a student's numbers; verdicts right and wrong; the file they download grades."""
     import csv
