@@ -20,10 +20,15 @@
 
   // --- what this browser keeps --------------------------------------------------------------
   const read = (name, fallback) => {
-    try { return JSON.parse(localStorage.getItem(`${prefix}/${name}`)) ?? fallback; } catch { return fallback; }
+    try {
+      return JSON.parse(localStorage.getItem(`${prefix}/${name}`)) ?? fallback;
+    } catch { return fallback; }
   };
   const write = (name, value) => {
-    try { localStorage.setItem(`${prefix}/${name}`, JSON.stringify(value)); return true; } catch { return false; }
+    try {
+      localStorage.setItem(`${prefix}/${name}`, JSON.stringify(value));
+      return true;
+    } catch { return false; }
   };
   let student = read("student", "");
   const questions = () => read(`questions/${student}`, {}); // exercise id -> {seed, text}
@@ -73,7 +78,10 @@
     return filled.length ? [filled, ""] : null;
   }
   function fill(box, input, value) { // a kept answer back into its inputs
-    if (!("field" in input.dataset)) { input.value = value === undefined ? "" : String(value); return; }
+    if (!("field" in input.dataset)) {
+      input.value = value === undefined ? "" : String(value);
+      return;
+    }
     fields(box, input).forEach((f) => {
       const stage = (value || [])[Number(f.dataset.stage) - 1];
       f.value = stage && f.dataset.field in stage ? String(stage[f.dataset.field]) : "";
@@ -214,7 +222,8 @@
     }
     const assessed = new Set(course.assessed);
     const kept = answers().filter((a) => !assessed.size || assessed.has(a.exercise))
-      .map(({ exercise, part, seed, value, unit, time }) => ({ exercise, part, seed, value, unit, time }));
+      .map(({ exercise, part, seed, value, unit, time }) =>
+        ({ exercise, part, seed, value, unit, time }));
     const file = { format: FORMAT, student_id: student, book_version: course.version,
       course: course.name, answers: kept };
     // a seed is a 64-bit integer: kept as its digits, written as a JSON number

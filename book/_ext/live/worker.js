@@ -133,14 +133,17 @@ async function boot(kind) {
   const t0 = performance.now();
   manifest = await manifestAndCache();
   for (const [plain, entry] of Object.entries(manifest.compressed || {})) {
-    gzipped.set(new URL(plain, base).href, { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
+    gzipped.set(new URL(plain, base).href,
+      { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
   }
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
   // the first stage's package files are read (from the browser's cache, or the network) and
   // checked while Python starts, not after it
   const { entries, wheels } = stageFiles(kind);
-  for (const href of entries.map(({ file }) => new URL(`pyodide/${file}`, base).href).concat(wheels)) {
-    prefetched.set(href, cachedFetch(href).then((r) => (r.ok ? r.arrayBuffer() : null), () => null));
+  const files = entries.map(({ file }) => new URL(`pyodide/${file}`, base).href);
+  for (const href of files.concat(wheels)) {
+    prefetched.set(href,
+      cachedFetch(href).then((r) => (r.ok ? r.arrayBuffer() : null), () => null));
   }
   progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
   const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
@@ -194,7 +197,11 @@ async function load(kind) {
     : (kind === "check" ? [...(manifest.check || [])] : manifest.packages);
   let loaded = 0;
   const total = libraries.length + load.length + manifest.wheels.length;
-  const count = (url) => { if (/\.(whl|zip)$/.test(url)) progress(1 + Math.min(++loaded / total, 1), steps, `Loading ${what}`); };
+  const count = (url) => {
+    if (/\.(whl|zip)$/.test(url)) {
+      progress(1 + Math.min(++loaded / total, 1), steps, `Loading ${what}`);
+    }
+  };
   self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
   progress(1, steps, `Loading ${what}`);
   if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
@@ -317,7 +324,11 @@ async function python(call) {
   }
 }
 const calling = (fn) => () => {
-  try { return { value: JSON.parse(fn()) }; } catch (error) { return { error: String(error.message || error) }; }
+  try {
+    return { value: JSON.parse(fn()) };
+  } catch (error) {
+    return { error: String(error.message || error) };
+  }
 };
 
 async function statements({ id, ids, key, student }) {
@@ -329,8 +340,10 @@ async function statements({ id, ids, key, student }) {
 async function check({ id, exercise, answers, key, student }) {
   const timing = await start("check");
   const t = performance.now();
-  const result = await python(calling(() => host.check(exercise, JSON.stringify(answers), key, student)));
-  self.postMessage({ type: "checked", id, result, timing: { ...timing, check: performance.now() - t } });
+  const result = await python(calling(() =>
+    host.check(exercise, JSON.stringify(answers), key, student)));
+  self.postMessage({ type: "checked", id, result,
+    timing: { ...timing, check: performance.now() - t } });
 }
 
 let queue = Promise.resolve(); // one message at a time, in order
