@@ -96,7 +96,9 @@ else
 endif
 
 # In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
-test: $(STAMP) lint prose unit nbval check-book check-student browser
+# nbval is not among them: `.ci/run` runs it after `make test`, and `make test-portable` twice
+# more (five minutes hold the rest, which a change breaks first).
+test: $(STAMP) lint prose unit check-book check-student browser
 
 # actionlint (compiled to WebAssembly, from npm: the PyPI wrapper downloads its binary from
 # outside the registries at install) checks the GitHub Pages workflow.
