@@ -95,7 +95,7 @@ else
 	$(BIN)/python tools/gradescope.py --course $(COURSE) -o _build/gradescope/autograder.zip
 endif
 
-# In this order: lint, prose, unit tests, nbval, book build, student edition + its check, browser.
+# In this order: lint, prose, unit tests, book build, student edition + its check, browser.
 # nbval is not among them: `.ci/run` runs it after `make test`, and `make test-portable` twice
 # more (five minutes hold the rest, which a change breaks first).
 test: $(STAMP) lint prose unit check-book check-student browser
