@@ -39,19 +39,25 @@ def page_count(path):
     return int(re.search(r"^Pages:\s+(\d+)", info.stdout, re.MULTILINE).group(1))
 
 
-def markdown(notebook):
-    cells = json.loads(notebook.read_text())["cells"]
+def markdown(path):
+    """The Markdown of a page's source: a notebook's markdown cells, or a .md file."""
+    if path.suffix != ".ipynb":
+        return path.read_text()
+    cells = json.loads(path.read_text())["cells"]
     return "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
 
 
 def toc_pages():
     """The pages of _toc.yml, each with its title (its first level-1 heading)."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    files = [toc["root"]] + [c["file"] for part in toc["parts"] for c in part["chapters"]]
+    chapters = [c for part in toc["parts"] for c in part["chapters"]]
+    # a chapter page's sections too (13.4's second page), not the API reference's pages
+    files = [toc["root"]] + [page["file"] for c in chapters for page in [c, *(
+        c.get("sections", []) if not c["file"].startswith("book/api") else [])]]
     titles = {}
     for name in files:
         path = next(ROOT.glob(name + ".*"))
-        source = markdown(path) if path.suffix == ".ipynb" else path.read_text()
+        source = markdown(path)
         titles[name] = re.search(r"^# (.+)$", source, re.MULTILINE).group(1).strip()
     return titles
 
@@ -62,8 +68,10 @@ def chapter_equations():
 
 
 def solutions_in_sources():
+    # the exercise pages' solutions, and the appendix's (its sections that state our answers)
     return sum(len(SOLUTION_DIRECTIVE.findall(markdown(path)))
-               for path in (ROOT / "book").glob("*.ipynb"))
+               for path in sorted((ROOT / "book").glob("*.ipynb")) + sorted(
+                   (ROOT / "book").glob("*.md")))
 
 
 @pytest.fixture(scope="module", params=[INSTRUCTOR, STUDENT], ids=["instructor", "student"])
