@@ -234,3 +234,36 @@ def frozen_array(values) -> np.ndarray:
     array = np.array(values, dtype=float)
     array.flags.writeable = False
     return array
+
+
+def reader_number(value, *, integer=False):
+    """(number, '') from a number or the text a reader typed, else (None, what is wrong).
+
+    For the explorers' number boxes and the book's answer boxes: a typographic minus (as
+    pasted from a page) is a minus; a comma is refused, never guessed (decimal or
+    thousands); a value that is not finite is refused. Never raises.
+
+    >>> reader_number("\u22121.5")
+    (-1.5, '')
+    >>> reader_number("1,5")
+    (None, "'1,5' is not a number (write the decimal point as '.')")
+    """
+    if isinstance(value, str):
+        text = value.strip().replace("\u2212", "-")  # a typographic minus, as pasted
+        if not text:
+            return None, "enter a number"
+        if "," in text:
+            return None, f"{text!r} is not a number (write the decimal point as '.')"
+        try:
+            value = float(text)
+        except ValueError:
+            return None, f"{text!r} is not a number"
+    elif isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        return None, f"{value!r} is not a number"
+    if not math.isfinite(value):
+        return None, "enter a finite number"
+    if integer:
+        if value != int(value):
+            return None, f"{value:g} is not a whole number"
+        return int(value), ""
+    return float(value), ""

@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.image import imsave
 
+from rocketlib._validation import reader_number
 from rocketlib.figures import DPI
 
 KINDS = ("slider", "log-slider", "number", "choices")
@@ -197,7 +198,7 @@ class Explorer:
             if any(v not in allowed for v in chosen):
                 return None, "choose from the list"
             return tuple(v for v in allowed if v in chosen), ""
-        number, problem = _number(value, integer=control.integer)
+        number, problem = reader_number(value, integer=control.integer)
         if problem:
             return None, problem
         low, high = self.bounds(control.name)
@@ -325,26 +326,3 @@ class Explorer:
             "message": self.message,
             "alt": self.alt,
         }
-
-
-def _number(value, *, integer):
-    """(number, '') from a number or a reader's text, else (None, what is wrong)."""
-    if isinstance(value, str):
-        text = value.strip().replace("\u2212", "-")  # a typographic minus, as pasted
-        if not text:
-            return None, "enter a number"
-        if "," in text:
-            return None, f"{text!r} is not a number (write the decimal point as '.')"
-        try:
-            value = float(text)
-        except ValueError:
-            return None, f"{text!r} is not a number"
-    elif isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        return None, f"{value!r} is not a number"
-    if not math.isfinite(value):
-        return None, "enter a finite number"
-    if integer:
-        if value != int(value):
-            return None, f"{value:g} is not a whole number"
-        return int(value), ""
-    return float(value), ""

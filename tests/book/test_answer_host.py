@@ -45,8 +45,8 @@ def test_right_wrong_and_not_a_number():
     assert result["propellant_fraction"]["verdict"] == "correct"
     assert result["burn_time"]["verdict"] == "wrong"
     assert result["burn_time"]["value"] == pytest.approx(right["burn_time"] / 60 * 1.05)
-    for text, why in [("", "Type a number"), ("1,5", "without a comma"),
-                      ("abc", "is not a number"), ("inf", "not a finite")]:
+    for text, why in [("", "enter a number"), ("1,5", "write the decimal point as '.'"),
+                      ("abc", "is not a number"), ("inf", "enter a finite number")]:
         (part,) = _check("E13.4.1", {"burn_time": [text, "s"]})["parts"].values()
         assert part["verdict"] == "invalid" and why in part["message"], part
     # the minus sign a reader copies from the page is a minus

@@ -874,7 +874,7 @@ def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path)
     assert any(u.startswith("scipy-") for u in _packages())
     # text that is no number is refused with its reason, and counts as no answer
     shown = _check(browser, one, {"E13.4.3": "12,5"})
-    assert "without a comma" in shown["E13.4.3"], shown
+    assert "write the decimal point as '.'" in shown["E13.4.3"], shown
     assert one.find_element(By.CSS_SELECTOR, '[data-answer="E13.4.3"]').get_attribute(
         "aria-invalid") == "true"
     if AXE.exists():

@@ -33,6 +33,7 @@ from docutils import nodes
 from sphinx.util import logging
 
 from rocketlib.exercises import EXERCISES, UNITS
+from rocketlib.exercises.design import STAGE_KEYS
 from rocketlib.exercises.model import VEHICLE_DESIGN
 
 logger = logging.getLogger(__name__)
@@ -76,8 +77,9 @@ def _units(part):
     return [part.unit] + [u for u, (d, _) in UNITS.items() if d == dimension and u != part.unit]
 
 
-_STAGE_FIELDS = (("isp", "Isp", "s"), ("propellant_mass", "propellant", "kg"),
-                 ("empty_mass", "empty mass", "kg"))
+# a design's stage, as rocketlib.exercises.design reads it: each key with its heading and unit
+_STAGE_FIELDS = tuple(zip(STAGE_KEYS, ("Isp", "propellant", "empty mass"), ("s", "kg", "kg"),
+                          strict=True))
 
 
 def _design_table(exercise, part, name, field):

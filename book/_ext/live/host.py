@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import functools
 import json
-import math
 import sys
 import time
 
@@ -99,6 +98,7 @@ class Host:
         "correct" | "wrong" | "recorded" | "invalid", "message", "value"}}}``: "invalid" is
         text that is no number, which the page does not count as an answer.
         """
+        from rocketlib._validation import reader_number
         from rocketlib.exercises import EXERCISES, check, seed_for
         from rocketlib.exercises.model import VEHICLE_DESIGN
 
@@ -107,9 +107,9 @@ class Host:
         designs = {p.name for p in EXERCISES[exercise_id].parts if p.kind == VEHICLE_DESIGN}
         parts = {}
         for part, (text, unit) in json.loads(answers_json).items():
-            value = _design(text) if part in designs else _number(text)
-            if isinstance(value, str):
-                parts[part] = {"verdict": "invalid", "message": value, "value": None}
+            value, problem = _design(text) if part in designs else reader_number(text)
+            if problem:
+                parts[part] = {"verdict": "invalid", "message": problem, "value": None}
                 continue
             given = value if part in designs else (value, unit or None)
             try:
@@ -163,31 +163,16 @@ class Host:
 
 
 def _design(rows):
-    """The stages a reader typed (``[{"isp": text, ...}]``), or a str saying what is wrong."""
+    """(stages, '') from the rows a reader typed (``[{"isp": text, ...}]``), else (None, why)."""
+    from rocketlib._validation import reader_number  # with rocketlib, not at the worker's boot
+
     stages = []
     for number, row in enumerate(rows, start=1):
         stage = {}
         for key, text in row.items():
-            value = _number(text)
-            if isinstance(value, str):
-                return f"stage {number}, {key.replace('_', ' ')}: {value}"
+            value, problem = reader_number(text)
+            if problem:
+                return None, f"stage {number}, {key.replace('_', ' ')}: {problem}"
             stage[key] = value
         stages.append(stage)
-    return stages or "Fill in at least one stage."
-
-
-def _number(text):
-    """The number a reader typed, or a str saying why it is not one."""
-    text = str(text).strip().replace("\u2212", "-")  # the minus sign a copy from the page has
-    if not text:
-        return "Type a number first."
-    if "," in text:
-        return (f"{text!r}: write the number without a comma (1234.5, not 1,234.5 or "
-                "1234,5).")
-    try:
-        value = float(text)
-    except ValueError:
-        return f"{text!r} is not a number (write, for example, 1234.5 or 1.2e3)."
-    if not math.isfinite(value):
-        return f"{text!r} is not a finite number."
-    return value
+    return (stages, "") if stages else (None, "Fill in at least one stage.")

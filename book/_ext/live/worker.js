@@ -102,6 +102,8 @@ async function manifestAndCache() {
   return manifest;
 }
 
+const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
+
 async function script(path) { // a classic script, through the cache (importScripts cannot)
   const blob = await (await cachedFetch(new URL(path, base))).blob();
   const url = URL.createObjectURL(blob);
@@ -146,7 +148,6 @@ async function boot(kind) {
       cachedFetch(href).then((r) => (r.ok ? r.arrayBuffer() : null), () => null));
   }
   progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
-  const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
   later = {
     bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
     host: text("host.py"),
@@ -228,8 +229,6 @@ del fontlist`);
   progress(steps - 1, steps, kind === "check" ? "Checking" : "Drawing the figure");
   return { packages: t2 - t1, imports: performance.now() - t2 };
 }
-
-const text = (path) => cachedFetch(new URL(path, base)).then((r) => r.text());
 
 // The stages up to `kind`, each started once; their timing, and whether all had run before.
 async function start(kind) {
