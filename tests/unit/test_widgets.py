@@ -344,11 +344,12 @@ def test_pitchover_range_reaches_the_fall_back_of_other_vehicles(corner):
 
 
 def test_gravity_turn_at_impact_never_shows_minus_zero():
-    # max q where the vehicle falls back comes at the ground, a hair below it: "-0.00 km"
+    # max q where the vehicle falls back comes at the ground, a hair from it: below it on
+    # some machines ("-0.00 km" was shown), above it on others (the last bits of a float)
     explorer = EXPLORERS["fig-13-3"].explorer()
     explorer.set("thrust_to_weight", 1.2)
     explorer.set("pitchover_angle_deg", "85")
-    assert explorer.plot.result.impacted and explorer.plot.result.max_q_altitude <= 0
+    assert explorer.plot.result.impacted and abs(explorer.plot.result.max_q_altitude) < 1e-6
     shown = [text for _, text in explorer.readout()] + messages(explorer.figure)
     assert any("h = 0.00 km" in text for text in shown)
     assert not any(re.search(r"-0\.0+\b", text) for text in shown)
