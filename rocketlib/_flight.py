@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocketlib._roots import brentq
 from rocketlib._validation import InfeasibleDesignError
 from rocketlib.atmosphere import density, mach_number
 from rocketlib.constants import G0, R_EARTH, RHO0, SCALE_HEIGHT
@@ -280,8 +281,6 @@ def _peak_q(phase, seg, t_lo, t_hi):
         return phase.q_slope(t, seg.solution(t).tolist(), seg.vertical)
 
     if slope(t_lo) > 0 > slope(t_hi):
-        from scipy.optimize import brentq  # on use, not with the module
-
         return brentq(slope, t_lo, t_hi, xtol=1e-9, rtol=1e-12)
     return t_lo if slope(t_lo) <= 0 else t_hi
 

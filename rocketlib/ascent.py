@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocketlib import _flight
+from rocketlib._roots import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     require_in_interval,
@@ -504,7 +505,6 @@ def _aim(angle, target, where):
                     f"every pitchover angle below {high:.9f} deg falls back before it, and "
                     f"that one gives {miss_high + target:.4f} deg"
                 )
-    from scipy.optimize import brentq  # on use, not with the module
 
     return brentq(miss, low, high, xtol=1e-12, rtol=1e-12)
 
@@ -713,7 +713,6 @@ launch_latitude_deg
             if above(t1) >= 0:
                 if above(t0) >= 0:
                     return i, t0, state(t0)
-                from scipy.optimize import brentq  # on use, not with the module
 
                 t_cut = brentq(above, t0, t1, xtol=1e-9, rtol=1e-14)
                 return i, t_cut, state(t_cut)

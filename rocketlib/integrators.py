@@ -15,7 +15,7 @@ including two habits of it:
 :func:`dop853` is the converged integrator of :func:`rocketlib.simulate_gravity_turn`
 (its default ``integrator="adaptive"``) and :func:`rocketlib.simulate_ascent`: Dormand
 and Prince's eighth-order method with its dense output and terminal events, located by
-scipy's ``brentq`` (imported when an event fires, not with this module). Its coefficients
+Brent's method (:func:`rocketlib._roots.brentq`) on the dense output. Its coefficients
 are Hairer's, written out in :mod:`rocketlib._dop853`.
 """
 
@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from rocketlib import _dop853
+from rocketlib._roots import brentq
 from rocketlib._validation import require_positive, require_real
 
 _A = np.array([0.0, 1 / 4, 3 / 8, 12 / 13, 1.0, 1 / 2])
@@ -335,8 +336,6 @@ def dop853(rates, t_span, y0, *, rtol, atol, first_step=None, events=()):
             fired = [i for i, ((_, d), a, b) in enumerate(zip(events, g_old, g_new, strict=True))
                      if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b)]
             if fired:
-                from scipy.optimize import brentq  # on use, not with the module
-
                 sol.nfev += nfev
                 t_old = sol._steps[-1][0]
                 hits = []

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocketlib._roots import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     broadcast,
@@ -208,8 +209,6 @@ def _burn_turning_points(m_i, m_f, mdot, c, v_i):
 
     def speed(s):
         return _burn_speed(s, m_i, mdot, c, v_i)
-
-    from scipy.optimize import brentq  # on use, not with the module
 
     v_min, v_end = speed(s_min), speed(tau)
     points = []

@@ -52,6 +52,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocketlib._roots import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     as_float_array,
@@ -761,7 +762,6 @@ def optimal_staging(burnout_velocity, *, isp, structural_ratio, payload_mass):
     eta_high = max(2 * float(np.max(thresholds)), 4 * isp.size / margin)
     while excess_speed(eta_high) <= 0:
         eta_high *= 2
-    from scipy.optimize import brentq  # on use, not with the module
 
     eta = brentq(excess_speed, eta_low, eta_high, xtol=1e-15 * eta_low, rtol=_RTOL)
 
@@ -1021,6 +1021,5 @@ def payload_for_delta_v(delta_v, stages):
         )
     # dv(m) < sum_i c_i m_p)_i / m for payload m, so dv(high) < dv once high exceeds that bound.
     high = sum(exhaust_velocity(s.isp) * s.propellant_mass for s in stages) / dv
-    from scipy.optimize import brentq  # on use, not with the module
 
     return brentq(lambda m: _staged_delta_v(stages, m) - dv, 0.0, high, xtol=1e-9, rtol=_RTOL)

@@ -43,6 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocketlib import _flight
+from rocketlib._roots import brentq
 from rocketlib._validation import (
     InfeasibleDesignError,
     frozen_array,
@@ -490,6 +491,5 @@ def pitchover_angle_for(burnout_gamma_deg, **vehicle):
             f"deg this vehicle burns out at flight-path angles from {lo_text} to "
             f"{gamma_high:.4f} deg"
         )
-    from scipy.optimize import brentq  # on use, not with the module
 
     return brentq(lambda g0: burnout_gamma(g0) - target, low, high, xtol=1e-12, rtol=1e-12)

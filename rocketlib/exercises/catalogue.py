@@ -21,6 +21,7 @@ question a template, and ``answer_range`` states where every variant's answers l
 import dataclasses
 import math
 
+from rocketlib._roots import brentq
 from rocketlib.ascent import fly_to_orbit
 from rocketlib.constants import ATM, G0, R_EARTH
 from rocketlib.examples import (
@@ -181,8 +182,6 @@ def _e13_2_2():
     ),
 )
 def _e13_2_3(*, altitude_km, gamma_deg, rate):
-    from scipy.optimize import brentq  # on use: the catalogue itself imports no scipy
-
     h = altitude_km * 1e3
 
     def excess(v):
@@ -1452,8 +1451,6 @@ def _p13_2_flight(payload_mass):
     ),
 )
 def _eo_1():
-    from scipy.optimize import brentq  # on use, as above
-
     printed = PROBLEM_13_2.printed["payload mass [kg]"].value
     largest = brentq(lambda m: _p13_2_flight(m).margin, 0.8 * printed, 1.2 * printed,
                      xtol=1.0)

@@ -21,7 +21,7 @@ LAYERS = {
     # rocketlib, used by the physics' results and by the book's helpers alike
     "format": ("tables",),
     # the chapter's physics, from its constants and input checks up to sizing for orbit
-    "physics": ("constants", "_validation", "atmosphere", "thrust", "orbits", "lagrange",
+    "physics": ("constants", "_validation", "_roots", "atmosphere", "thrust", "orbits", "lagrange",
                 "_dop853", "integrators", "staging", "performance", "_flight", "trajectory",
                 "ascent", "sizing"),
     # the chapter's vehicles and data sets
@@ -181,9 +181,8 @@ def test_three_or_more_inputs_are_keyword_only_after_the_first():
 def test_scipy_and_ambiance_are_imported_on_use_only():
     # `import rocketlib` stays light (the live book imports it in the reader's browser): no
     # module imports scipy, or ambiance (which imports scipy.optimize), at its top. They are
-    # imported inside the functions that use them (the roots by scipy's brentq, the standard
-    # atmosphere by ambiance, rocketlib.lagrange's minimiser); only the exercises' catalogue,
-    # loaded on first use of rocketlib.exercises, imports scipy at its top.
+    # imported inside the functions that use them (the standard atmosphere by ambiance,
+    # rocketlib.lagrange's minimiser); the roots are rocketlib._roots' own.
     top_level = {}
     for name, path in MODULES.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
