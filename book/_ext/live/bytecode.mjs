@@ -19,6 +19,7 @@
 import { createRequire } from "node:module";
 import path from "node:path";
 import fs from "node:fs";
+import { fileURLToPath } from "node:url";
 
 const require = createRequire(import.meta.url);
 const [runtime, out] = process.argv.slice(2).map((p) => path.resolve(p));
@@ -32,6 +33,9 @@ if (manifest.fontcache) {
   pyodide.FS.writeFile("/tmp/fontlist.json", fs.readFileSync(path.join(runtime, manifest.fontcache)));
 }
 pyodide.globals.set("closure", manifest.packages);
+// host.py's import_ambiance, as the worker's host calls it before a figure
+pyodide.globals.set("host_source",
+  fs.readFileSync(path.join(path.dirname(fileURLToPath(import.meta.url)), "host.py"), "utf8"));
 pyodide.globals.set("lock", fs.readFileSync(path.join(runtime, "pyodide", "pyodide-lock.json"), "utf8"));
 const [stdlib, site, used] = pyodide.runPython(`
 import importlib.util, io, json, os, shutil, sys, types, zipfile  # json, types: as host.py
@@ -42,6 +46,10 @@ if os.path.exists("/tmp/fontlist.json"):
     shutil.copy("/tmp/fontlist.json", os.path.join(folder, "fontlist.json"))
 
 from rocketlib.widgets import EXPLORERS
+
+host = types.ModuleType("live_host")
+exec(host_source, host.__dict__)
+host.import_ambiance()
 
 for live in EXPLORERS.values():  # every figure, both layouts, a move and a refused value
     for narrow in (False, True):

@@ -16,9 +16,11 @@ kernel and no second implementation of any explorer: only this table of clients.
 from __future__ import annotations
 
 import functools
+import importlib
 import json
 import sys
 import time
+import types
 
 
 def _importing(method):
@@ -37,6 +39,40 @@ def _importing(method):
             raise
 
     return call
+
+
+def import_ambiance():
+    """Import ambiance (the standard atmosphere) without scipy, which it imports at its top.
+
+    ambiance needs ``scipy.optimize`` only in ``Atmosphere.from_pressure`` and
+    ``from_density``, which rocketlib never calls; a flight needs its speed of sound. So that
+    Fig. 13.3 draws without the 13 MB scipy package and OpenBLAS (unpacked and compiled
+    before the figure, three seconds or more of a start), ambiance is given, while it
+    imports, a stand-in ``scipy.optimize`` that imports the real one on first use (and so
+    fails with ModuleNotFoundError, which has the worker load scipy, only if it is used).
+    The stand-in leaves ``sys.modules`` once ambiance is imported: every other import of
+    scipy is the real one. bytecode.mjs does the same, to find what the figures load.
+    """
+    if "ambiance" in sys.modules or "scipy.optimize" in sys.modules:
+        import ambiance  # noqa: F401  (with the real scipy)
+
+        return
+
+    def real(name):
+        return getattr(importlib.import_module("scipy.optimize"), name)
+
+    optimize = types.ModuleType("scipy.optimize")
+    optimize.__getattr__ = real
+    scipy = types.ModuleType("scipy")
+    scipy.optimize = optimize
+    kept = {name: sys.modules.pop(name) for name in ("scipy", "scipy.optimize")
+            if name in sys.modules}
+    sys.modules.update({"scipy": scipy, "scipy.optimize": optimize})
+    try:
+        import ambiance  # noqa: F401
+    finally:
+        del sys.modules["scipy"], sys.modules["scipy.optimize"]
+        sys.modules.update(kept)
 
 
 class Host:
@@ -60,6 +96,7 @@ class Host:
             import matplotlib
 
             matplotlib.use("agg")  # pyplot, if a reader's code imports it: no screen in a worker
+            import_ambiance()
             self.page = Page(json.loads(program_json))
         output, ran = self.page.run(int(index), code)
         items, images = [], []
@@ -80,6 +117,7 @@ class Host:
         """
         from rocketlib.exercises import EXERCISES, seed_for
 
+        import_ambiance()
         shown = {}
         for exercise_id in json.loads(ids_json):
             exercise = EXERCISES[exercise_id]
@@ -102,6 +140,7 @@ class Host:
         from rocketlib.exercises import EXERCISES, check, seed_for
         from rocketlib.exercises.model import VEHICLE_DESIGN
 
+        import_ambiance()
         seed = (seed_for(course_key=course_key, student_id=student_id, exercise_id=exercise_id)
                 if student_id else None)
         designs = {p.name for p in EXERCISES[exercise_id].parts if p.kind == VEHICLE_DESIGN}
@@ -128,6 +167,7 @@ class Host:
         """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""
         from rocketlib.widgets import EXPLORERS  # here: a page that only checks draws nothing
 
+        import_ambiance()
         started = time.perf_counter()
         explorer = EXPLORERS[figure_id].explorer(narrow=bool(narrow))
         self.clients[client] = explorer
