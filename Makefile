@@ -24,9 +24,9 @@ JOBS ?= 2
 XDIST := -n $(JOBS)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 
-.PHONY: book book-student test lint prose unit nbval check-book check-student browser lab serve \
-	bench lock clean clean-notebooks test-live test-portable unit-pyodide bench-live \
-	bench-live-browser bench-answers-browser live-runtime test-classroom test-pages \
+.PHONY: book book-student test lint prose unit nbval check-book check-student browser \
+	check-built lab serve bench lock clean clean-notebooks test-live test-portable unit-pyodide \
+	bench-live bench-live-browser bench-answers-browser live-runtime test-classroom test-pages \
 	serve-student pdf pdf-student test-pdf instructor-pack gradescope FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
@@ -98,7 +98,7 @@ endif
 # In this order: lint, prose, unit tests, book build, student edition + its check, browser.
 # nbval is not among them: `.ci/run` runs it after `make test`, and `make test-portable` twice
 # more (five minutes hold the rest, which a change breaks first).
-test: $(STAMP) lint prose unit check-book check-student browser
+test: $(STAMP) lint prose unit check-book check-built
 
 # actionlint (compiled to WebAssembly, from npm: the PyPI wrapper downloads its binary from
 # outside the registries at install) checks the GitHub Pages workflow.
@@ -164,13 +164,25 @@ check-book: book
 check-student: book book-student
 	$(BIN)/python -m pytest $(XDIST) tests/build
 
+# why the browser tests cannot run here, if they cannot
+BROWSER_MISSING := $(if $(wildcard $(CHROMIUM)),$(if $(wildcard $(CHROMEDRIVER)),,$(CHROMEDRIVER) \
+	is not installed (apt-get install chromium-driver)),$(CHROMIUM) is not installed \
+	(apt-get install chromium chromium-driver))
 browser: book $(NPM_STAMP)
-ifeq ($(wildcard $(CHROMIUM)),)
-	@echo "SKIPPED the browser test: $(CHROMIUM) is not installed (apt-get install chromium chromium-driver)"
-else ifeq ($(wildcard $(CHROMEDRIVER)),)
-	@echo "SKIPPED the browser test: $(CHROMEDRIVER) is not installed (apt-get install chromium-driver)"
-else
+ifeq ($(BROWSER_MISSING),)
 	$(BIN)/python -m pytest $(XDIST) tests/browser
+else
+	@echo "SKIPPED the browser test: $(BROWSER_MISSING)"
+endif
+
+# What `make test` runs of the two above: tests/build and tests/browser in one pytest run, so
+# that its two workers share out both (25 s less than one after the other, here)
+check-built: book book-student $(NPM_STAMP)
+ifeq ($(BROWSER_MISSING),)
+	$(BIN)/python -m pytest $(XDIST) tests/build tests/browser
+else
+	@echo "SKIPPED the browser test: $(BROWSER_MISSING)"
+	$(BIN)/python -m pytest $(XDIST) tests/build
 endif
 
 # The reader notebooks (glued numbers as values, no raw MyST) that `make book` writes.
