@@ -186,11 +186,11 @@ del bytecode`;
 async function load(kind) {
   const t1 = performance.now();
   const steps = kind === "check" ? 3 : 4;
-  const what = kind === "check" ? "numpy" : "numpy, scipy and matplotlib";
+  const what = kind === "check" ? "numpy" : "numpy and matplotlib";
   // What the live figures import, by URL (the build ran them: matplotlib's closure also holds
   // packages it never imports to draw), or else the closure, by name; a check takes only
-  // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy) loads by name only,
-  // and first: the packages loaded by URL do not wait for what they link to.
+  // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy, where a figure needs
+  // it) loads by name only, and first: the packages loaded by URL do not wait for it.
   const { entries } = stageFiles(kind);
   const libraries = entries.filter((p) => p.library).map((p) => p.library);
   const load = manifest.bytecode
