@@ -766,6 +766,31 @@ def test_example_13_2_edited_and_run_in_place(browser, server):
     _only_the_book(browser, server)
 
 
+
+@needs_all
+def test_a_cell_whose_page_imports_scipy_loads_it_on_the_first_run(browser, server):
+    """Section 13.3's page imports scipy's brentq in its first cell; the figures load no scipy.
+
+    The first run of a worked example there fails for lack of it, the worker loads the rest
+    of the lock's closure (scipy among it) and runs again: the reader sees only the result.
+    """
+    browser.get_log("performance")
+    browser.get_log("browser")
+    PrefixHandler.requests.clear()
+    browser.get(server + "book/13_3_thrust_equation.html")
+    box, cell = _live_cell(browser, "engine = EXAMPLE_13_2\nmdot_hand")
+    _click(browser, box.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
+    editor = cell.find_element(By.CSS_SELECTOR, "textarea.live-editor")
+    code = editor.get_attribute("value").rstrip() + "\nprint(f'{mdot_hand:.3f} {c_hand:.2f}')"
+    output = _run_cell(browser, box, cell, code)
+    ex = EXAMPLE_13_2
+    assert output.text.strip().splitlines()[-1] == (
+        f"{ex.thrust / (ex.isp * G0):.3f} {ex.isp * G0:.2f}"), box.text
+    assert "Error" not in box.text
+    assert any("/scipy-" in path for path in PrefixHandler.requests)  # loaded for this cell
+    _only_the_book(browser, server)
+
+
 ANSWERS_PAGE = "book/exercises_13_4.html"
 STUDENT = "s1234567"
 
