@@ -776,8 +776,13 @@ def test_a_cell_whose_page_imports_scipy_loads_it_on_the_first_run(browser, serv
     """
     browser.get_log("performance")
     browser.get_log("browser")
-    PrefixHandler.requests.clear()
     browser.get(server + "book/13_3_thrust_equation.html")
+    # no runtime kept from the tests before, so that the server's log shows what this loads
+    browser.execute_async_script("const done = arguments[0]; caches.keys().then((names) => "
+                                 "Promise.all(names.map((n) => caches.delete(n)))).then(done);")
+    browser.execute_cdp_cmd("Network.clearBrowserCache", {})
+    browser.refresh()
+    PrefixHandler.requests.clear()
     box, cell = _live_cell(browser, "engine = EXAMPLE_13_2\nmdot_hand")
     _click(browser, box.find_element(By.CSS_SELECTOR, ".live-cell-edit"))
     editor = cell.find_element(By.CSS_SELECTOR, "textarea.live-editor")
@@ -787,7 +792,7 @@ def test_a_cell_whose_page_imports_scipy_loads_it_on_the_first_run(browser, serv
     assert output.text.strip().splitlines()[-1] == (
         f"{ex.thrust / (ex.isp * G0):.3f} {ex.isp * G0:.2f}"), box.text
     assert "Error" not in box.text
-    assert any("/scipy-" in path for path in PrefixHandler.requests)  # loaded for this cell
+    assert any(u.startswith("scipy-") for u in _packages())  # loaded for this cell
     _only_the_book(browser, server)
 
 
@@ -890,13 +895,14 @@ def test_answers_in_the_page_round_trip_to_the_grader(browser, server, tmp_path)
     shown = _check(browser, box, {"E13.4.1/burn_time": (f"{right['burn_time'] / 60:.4f}", "min")})
     assert shown["E13.4.1/burn_time"].startswith("✓ Correct"), shown
     _record("answers: later verdict [ms]", int(box.get_attribute("data-check-ms")))
-    # a flight's check: scipy comes when its solver first needs it (ambiance's atmosphere)
+    # a flight's check needs no scipy: rocketlib finds its roots itself, and ambiance's
+    # scipy.optimize (for inverse functions rocketlib never calls) waits for a use
     one = _answer_box(browser, "E13.4.3")
     seed3 = seed_for(course_key=PRACTICE_KEY, student_id=STUDENT, exercise_id="E13.4.3")
     (change,) = solution("E13.4.3", seed3).values()
     shown = _check(browser, one, {"E13.4.3": f"{change:.2f}"})
     assert shown["E13.4.3"].startswith("✓ Correct"), shown
-    assert any(u.startswith("scipy-") for u in _packages())
+    assert not any(u.startswith(("scipy-", "openblas-")) for u in _packages())
     # text that is no number is refused with its reason, and counts as no answer
     shown = _check(browser, one, {"E13.4.3": "12,5"})
     assert "write the decimal point as '.'" in shown["E13.4.3"], shown
