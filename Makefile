@@ -58,7 +58,8 @@ BOOK_INPUTS := $(sort $(shell find book rocketlib tools -type f -not -path '*/__
 BOOK_FILES := _build/.book-inputs
 BOOK_STAMP := _build/.book-built-live$(LIVE)
 STUDENT_STAMP := _build/.student-built
-book: $(BOOK_STAMP)
+# both editions: the book (_build/html) and its student edition (_build/student/html, below)
+book: $(BOOK_STAMP) $(STUDENT_STAMP)
 $(BOOK_FILES): FORCE
 	@mkdir -p _build
 	@printf '%s\n' $(BOOK_INPUTS) > $@.new
