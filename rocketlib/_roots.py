@@ -18,9 +18,10 @@ gravity-turn figure could draw.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable
 
-_EPS = 2.220446049250313e-16  # the spacing of doubles at 1 (numpy's finfo(float).eps)
+_EPS = sys.float_info.epsilon  # the spacing of doubles at 1
 
 
 def brentq(function: Callable[[float], float], a: float, b: float, *, xtol: float = 2e-12,

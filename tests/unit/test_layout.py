@@ -191,4 +191,4 @@ def test_scipy_and_ambiance_are_imported_on_use_only():
                 module = node.module if isinstance(node, ast.ImportFrom) else node.names[0].name
                 if (module or "").split(".")[0] in ("scipy", "ambiance"):
                     top_level.setdefault(name, []).append(module)
-    assert set(top_level) <= {"exercises.catalogue"}, top_level
+    assert not top_level, top_level
