@@ -53,8 +53,8 @@ def import_ambiance():
     The stand-in leaves ``sys.modules`` once ambiance is imported: every other import of
     scipy is the real one. bytecode.mjs does the same, to find what the figures load.
     """
-    if "ambiance" in sys.modules or "scipy.optimize" in sys.modules:
-        import ambiance  # noqa: F401  (with the real scipy)
+    if "ambiance" in sys.modules or "scipy" in sys.modules:
+        import ambiance  # noqa: F401  (with the real scipy, where it is there)
 
         return
 
@@ -65,14 +65,11 @@ def import_ambiance():
     optimize.__getattr__ = real
     scipy = types.ModuleType("scipy")
     scipy.optimize = optimize
-    kept = {name: sys.modules.pop(name) for name in ("scipy", "scipy.optimize")
-            if name in sys.modules}
     sys.modules.update({"scipy": scipy, "scipy.optimize": optimize})
     try:
         import ambiance  # noqa: F401
     finally:
         del sys.modules["scipy"], sys.modules["scipy.optimize"]
-        sys.modules.update(kept)
 
 
 class Host:

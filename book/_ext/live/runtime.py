@@ -523,7 +523,7 @@ def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
     manifest = {
         "pyodide": PINS["pyodide"]["version"],
         "packages": names,
-        # what the answer boxes load: numpy, scipy and their closure (no matplotlib)
+        # what the answer boxes load: numpy and its closure (scipy when a solver asks for it)
         "check": closure(PINS["book"]["check_packages"], official["packages"]),
         "wheels": [*book_wheels, rocketlib.name],
         "lite_packages": [k for k in shipped if k not in names],
