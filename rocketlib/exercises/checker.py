@@ -234,10 +234,11 @@ def check(exercise_id, answer, unit=None, *, seed=None):
                     f"answer has an unknown part {name!r}; the parts of {exercise_id} are "
                     f"{', '.join(exercise.part_names)}"
                 )
-            given[name] = ((item, None) if kinds[name] == VEHICLE_DESIGN
-                           else _pair(f"answer[{name!r}]", item))
             if kinds[name] == VEHICLE_DESIGN:
                 read_design(item)  # its form, before any verdict
+                given[name] = (item, None)
+            else:
+                given[name] = _pair(f"answer[{name!r}]", item)
     elif exercise.parts[0].kind == VEHICLE_DESIGN and len(exercise.parts) == 1:
         if unit is not None:
             raise ValueError(f"unit must be None for a design (its stages give isp in s and "
