@@ -96,7 +96,8 @@ else
 	$(BIN)/python tools/gradescope.py --course $(COURSE) -o _build/gradescope/autograder.zip
 endif
 
-# In this order: lint, prose, unit tests, book build, student edition + its check, browser.
+# In this order: lint, prose, unit tests, both editions' build, then their checks and the
+# browser test in one pytest run (check-built).
 # nbval is not among them: `.ci/run` runs it after `make test`, and `make test-portable` twice
 # more (five minutes hold the rest, which a change breaks first).
 test: $(STAMP) lint prose unit check-book check-built
@@ -162,7 +163,7 @@ endif
 
 check-book: book
 
-check-student: book book-student
+check-student: book
 	$(BIN)/python -m pytest $(XDIST) tests/build
 
 # why the browser tests cannot run here, if they cannot
@@ -178,7 +179,7 @@ endif
 
 # What `make test` runs of the two above: tests/build and tests/browser in one pytest run, so
 # that its two workers share out both (25 s less than one after the other, here)
-check-built: book book-student $(NPM_STAMP)
+check-built: book $(NPM_STAMP)
 ifeq ($(BROWSER_MISSING),)
 	$(BIN)/python -m pytest $(XDIST) tests/build tests/browser
 else
