@@ -44,8 +44,17 @@ async function measure(which) {
   const wheels = which === "new" ? manifest.wheels.map((w) => path.join(runtime, "wheels", w))
     : oldManifest.wheels.map((w) => path.join(old, "wheels", w));
   if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
-  await pyodide.loadPackage(packages, { messageCallback: () => {} });
-  await pyodide.loadPackage(wheels, { messageCallback: () => {} });
+  if (which === "new" && manifest.bytecode) { // unpacked as worker.js does: a shared library
+    // is compiled when Python imports it, not up front
+    const site = pyodide.runPython("import site; site.getsitepackages()[0]");
+    for (const file of packages.concat(wheels)) {
+      pyodide.unpackArchive(new Uint8Array(fs.readFileSync(file)), "zip", { extractDir: site });
+    }
+    pyodide.runPython("import importlib\nimportlib.invalidate_caches()");
+  } else {
+    await pyodide.loadPackage(packages, { messageCallback: () => {} });
+    await pyodide.loadPackage(wheels, { messageCallback: () => {} });
+  }
   times.packages = performance.now() - t;
   pyodide.FS.writeFile("/tmp/fontlist.json", fs.readFileSync(path.join(runtime, manifest.fontcache)));
   pyodide.runPython(`import importlib.util, os, shutil

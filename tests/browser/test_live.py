@@ -84,9 +84,14 @@ pytestmark = [
 
 
 class PrefixHandler(http.server.SimpleHTTPRequestHandler):
-    """Serves the book under PREFIX only, and records every path asked for."""
+    """Serves the book under PREFIX only, and records every path asked for, and every reply."""
 
     requests: list = []
+    replies: list = []  # (path, status)
+
+    def send_response(self, code, message=None):
+        self.replies.append((self.path.split("?")[0], code))
+        super().send_response(code, message)
 
     def translate_path(self, path):
         self.requests.append(path)
@@ -183,6 +188,7 @@ def _open(browser, server, number):
     """Load the page of Fig. ``number`` afresh; its Live, before any click."""
     browser.get_log("performance")
     PrefixHandler.requests.clear()
+    PrefixHandler.replies.clear()
     browser.get(server + PAGES[number])
     live = Live(browser, number)
     assert live.button.is_displayed(), "the live button stays hidden: live.js did not run"
@@ -334,11 +340,16 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
     keys = browser.execute_async_script(
         "caches.keys().then(arguments[arguments.length - 1])")
     assert [k for k in keys if k.startswith("rocketlib-live-")], keys
-    # The reload asks the network for the manifest only: the rest comes from Cache Storage.
+    # The reload asks the network for the manifest only: the rest comes from Cache Storage,
+    # and the runtime's WebAssembly from the HTTP cache (where Chromium keeps its compiled
+    # code), the server at most saying it has not changed (304, no body).
     live = _open(browser, server, "13.3")
     live.start()
     fetched = _runtime_requests(_only_the_book(browser, server))
-    assert [u for u in fetched if not u.endswith(("worker.js", "manifest.json"))] == [], fetched
+    assert [u for u in fetched if not u.endswith(("worker.js", "manifest.json",
+                                                  "pyodide.asm.wasm"))] == [], fetched
+    sent = [(p, code) for p, code in PrefixHandler.replies if p.endswith("pyodide.asm.wasm")]
+    assert all(code == 304 for _, code in sent), sent
     # Cancel during the start: the book's figure comes back and no Python keeps loading.
     live = _open(browser, server, "13.3")
     static_src = live.image.get_attribute("src")
@@ -350,6 +361,24 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
     assert "Cancelled" in live.box.find_element(By.CSS_SELECTOR, ".live-status").text
     assert live.image.get_attribute("src") == static_src and live.button.is_enabled()
     assert not live.box.find_elements(By.CSS_SELECTOR, ".live-controls")
+
+
+@needs_all
+def test_with_the_server_gone_a_loaded_page_starts_from_what_the_browser_kept(browser):
+    """Offline: the manifest, the packages and the runtime's WebAssembly from Cache Storage."""
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
+                                            partial(PrefixHandler, directory=str(HTML)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    own = f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
+    try:
+        _open(browser, own, "13.3").start()  # a first start keeps the files
+        live = _open(browser, own, "13.3")
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+    browser.execute_cdp_cmd("Network.clearBrowserCache", {})  # no HTTP cache to fall back on
+    live.start()  # asserts the controls are there
+    live.key("thrust_to_weight", Keys.ARROW_RIGHT)  # and Python draws a move
 
 
 def _in_view(browser, element):

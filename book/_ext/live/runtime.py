@@ -438,7 +438,8 @@ def _bytecode(dest: Path, official: dict) -> dict | None:
     for name in files.values():  # beside the files they were compiled from
         shutil.copy2(cached / name, dest / "pyodide" / name)
     used = json.loads((cached / "live-packages.json").read_text(encoding="utf-8"))
-    load = [{"name": key, "file": official["packages"][key]["file_name"],
+    load = [{"name": official["packages"][key]["name"],  # as pyodide.loadedPackages has it
+             "file": official["packages"][key]["file_name"],
              "sha256": official["packages"][key]["sha256"],
              **({"library": key} if official["packages"][key]["package_type"] == "shared_library"
                 else {})} for key in used]
@@ -462,10 +463,12 @@ def stamp(dest: Path) -> dict:
     return manifest
 
 
-# The core files the live worker fetches as gzip (a fifth to a third of their size; the page
-# unpacks them with the browser's own DecompressionStream): JupyterLite, which loads the same
-# runtime, and Node take the plain files, which stay beside them.
-GZIPPED = ("pyodide.asm.wasm", "pyodide.asm.js")
+# The core files the live worker fetches as gzip (a fifth of its size; the page unpacks it with
+# the browser's own DecompressionStream): JupyterLite, which loads the same runtime, and Node
+# take the plain file, which stays beside it. Not pyodide.asm.wasm: the worker takes it plain,
+# through the browser's HTTP cache, where Chromium keeps the code it compiled from it (V8's
+# code cache, which does not serve bytes unpacked in the page or read from Cache Storage).
+GZIPPED = ("pyodide.asm.js",)
 
 
 def _gzipped(pyodide_dir: Path) -> dict:
@@ -531,6 +534,9 @@ def assemble(dest: Path, tests: bool = False, assessed=()) -> dict:
         **({"test_wheels": test_wheels} if tests else {}),
         **({"assessed": sorted(assessed)} if assessed else {}),
         "compressed": compressed,
+        # the runtime's WebAssembly, which the worker fetches plain (above), with its sha256
+        "wasm": {"file": "pyodide/pyodide.asm.wasm",
+                 "sha256": PINS["pyodide"]["files"]["pyodide.asm.wasm"]},
     }
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     manifest["fontcache"] = _font_cache(dest, official)

@@ -2,7 +2,8 @@
 // each a client with an id of its own: a figure's explorer, or a worked example's code
 // cell. It loads Pyodide and the packages the live figures need from the book's own origin
 // (never from anywhere else), keeping every file it fetches in the browser's Cache Storage,
-// so that a reload or the next page starts from there; a cached file is checked against the
+// so that a reload or the next page starts from there (the runtime's WebAssembly from the
+// HTTP cache, where Chromium keeps its compiled code); a cached file is checked against the
 // sha256 the official lock gives it before it is used.
 //   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
 //                   | {type: "close", id} | {type: "run", id, program, index, code}
@@ -34,6 +35,8 @@ async function sha256(response) {
   return btoa(String.fromCharCode(...new Uint8Array(digest)));
 }
 
+const base64 = (hex) => btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16)))
+  .join(""));
 const sums = new Map(); // URL of a package file -> its sha256 (base64), from the lock
 
 // fetch, from Cache Storage first, for the files of this folder; what the network brings is
@@ -47,6 +50,7 @@ async function cachedFetch(resource, options = {}) {
     prefetched.delete(url.href);
     if (bytes) return new Response(bytes);
   }
+  if (wasm && url.href === wasm.href) return wasmFetch(options);
   if (gzipped.has(url.href)) return unzipped(url.href, options);
   if (!cache || !url.href.startsWith(base.href)) return networkFetch(resource, options);
   const expected = (options.integrity || "").replace(/^sha256-/, "") || sums.get(url.href);
@@ -61,9 +65,30 @@ async function cachedFetch(resource, options = {}) {
   return response;
 }
 
-// The runtime's two largest files (pyodide.asm.wasm and .js) come as gzip, a fraction of their
-// size (runtime.py, GZIPPED): unpacked here by the browser's own DecompressionStream, and used
-// only if the bytes are the official ones (the sha256 pins.toml gives the plain file).
+// The runtime's WebAssembly (pyodide.asm.wasm, 10 MB) comes plain, through the browser's HTTP
+// cache, which checks it against the pinned sha256 (integrity). Only for a file from there does
+// Chromium keep the machine code it compiled (V8's code cache; not for bytes unpacked here or
+// read from Cache Storage), so a reload or the next page need not compile it again. A copy in
+// Cache Storage serves when the network is gone.
+let wasm = null; // {href, sha256: base64}, from the manifest
+async function wasmFetch(options) {
+  let response;
+  try {
+    response = await networkFetch(wasm.href, { ...options, integrity: `sha256-${wasm.sha256}` });
+  } catch (error) { // offline: the copy kept, if it is the official file
+    const kept = cache && (await cache.match(wasm.href));
+    if (kept && (await sha256(kept)) === wasm.sha256) return kept;
+    throw error;
+  }
+  if (response.ok && cache && !(await cache.match(wasm.href))) {
+    cache.put(wasm.href, response.clone()).catch(() => {}); // while it compiles
+  }
+  return response;
+}
+
+// pyodide.asm.js comes as gzip, a fifth of its size (runtime.py, GZIPPED): unpacked here by
+// the browser's own DecompressionStream, and used only if the bytes are the official ones
+// (the sha256 pins.toml gives the plain file).
 const gzipped = new Map(); // URL of the plain file -> {gz: its URL, sha256: hex}
 const prefetched = new Map(); // URL -> the promise of its checked bytes (boot, below)
 async function unzipped(href, options) {
@@ -76,8 +101,7 @@ async function unzipped(href, options) {
   if ([...digest].map((b) => b.toString(16).padStart(2, "0")).join("") !== hex) {
     throw new Error(`${href.split("/").pop()} is not the official file (sha256 differs)`);
   }
-  const type = href.endsWith(".wasm") ? "application/wasm" : "text/javascript";
-  return new Response(bytes, { headers: { "Content-Type": type } });
+  return new Response(bytes, { headers: { "Content-Type": "text/javascript" } });
 }
 
 async function manifestAndCache() {
@@ -121,12 +145,12 @@ const stages = new Map(); // "check" | "draw" -> the promise of its timing
 // The package files of a stage (runtime.py's bytecode.load, with the lock's sha256; all of
 // them for "draw", numpy's closure for "check"): their URLs, each sha256 noted in `sums`.
 function stageFiles(kind) {
-  const checks = new Set(manifest.check || []);
+  const checks = new Set(manifest.check || []); // the lock's keys: normalized names
+  const key = (name) => name.toLowerCase().replace(/[-_.]+/g, "-");
   const entries = (manifest.bytecode ? manifest.bytecode.load : [])
-    .filter((p) => kind !== "check" || checks.has(p.name));
+    .filter((p) => kind !== "check" || checks.has(key(p.name)));
   for (const { file, sha256: hex } of entries) {
-    sums.set(new URL(`pyodide/${file}`, base).href,
-      btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16))).join("")));
+    sums.set(new URL(`pyodide/${file}`, base).href, base64(hex));
   }
   return { entries, wheels: manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href) };
 }
@@ -134,6 +158,9 @@ function stageFiles(kind) {
 async function boot(kind) {
   const t0 = performance.now();
   manifest = await manifestAndCache();
+  if (manifest.wasm) {
+    wasm = { href: new URL(manifest.wasm.file, base).href, sha256: base64(manifest.wasm.sha256) };
+  }
   for (const [plain, entry] of Object.entries(manifest.compressed || {})) {
     gzipped.set(new URL(plain, base).href,
       { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
@@ -183,6 +210,20 @@ with zipfile.ZipFile(io.BytesIO(bytecode.to_py())) as archive:
             archive.extract(info, "/")
 del bytecode`;
 
+// A package file unpacked into site-packages as it is (pyodide.unpackArchive), and noted in
+// pyodide.loadedPackages, so that a later loadPackage (scipy, for a code cell) takes it as
+// loaded. Unlike loadPackage, this does not compile every shared library of the package up
+// front: Python loads an extension module when it imports it. numpy's, matplotlib's and
+// pillow's wheels hold 35 of them (11.4 MB), of which the figures import 10 (6.9 MB).
+const unpacked = new Set(); // URLs of the files unpacked
+let sitePackages = null;
+function unpack(href, bytes, name) {
+  sitePackages = sitePackages || pyodide.runPython("import site; site.getsitepackages()[0]");
+  pyodide.unpackArchive(bytes, "zip", { extractDir: sitePackages });
+  unpacked.add(href);
+  if (name) pyodide.loadedPackages[name] = "book";
+}
+
 async function load(kind) {
   const t1 = performance.now();
   const steps = kind === "check" ? 3 : 4;
@@ -191,13 +232,15 @@ async function load(kind) {
   // packages it never imports to draw), or else the closure, by name; a check takes only
   // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy, where a figure needs
   // it) loads by name only, and first: the packages loaded by URL do not wait for it.
-  const { entries } = stageFiles(kind);
+  const { entries, wheels } = stageFiles(kind);
   const libraries = entries.filter((p) => p.library).map((p) => p.library);
-  const load = manifest.bytecode
-    ? entries.filter((p) => !p.library).map(({ file }) => new URL(`pyodide/${file}`, base).href)
-    : (kind === "check" ? [...(manifest.check || [])] : manifest.packages);
+  const files = entries.filter((p) => !p.library)
+    .map(({ name, file }) => ({ name, href: new URL(`pyodide/${file}`, base).href }))
+    .concat(wheels.map((href) => ({ name: null, href })))
+    .filter(({ href }) => !unpacked.has(href)); // a check's stage unpacked them already
   let loaded = 0;
-  const total = libraries.length + load.length + manifest.wheels.length;
+  const total = libraries.length + (manifest.bytecode ? files.length
+    : (kind === "check" ? (manifest.check || []).length : manifest.packages.length) + wheels.length);
   const count = (url) => {
     if (/\.(whl|zip)$/.test(url)) {
       progress(1 + Math.min(++loaded / total, 1), steps, `Loading ${what}`);
@@ -206,8 +249,17 @@ async function load(kind) {
   self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
   progress(1, steps, `Loading ${what}`);
   if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
-  await pyodide.loadPackage(load.concat(manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href)),
-    { messageCallback: () => {} });
+  if (manifest.bytecode) { // each file checked against its sha256 (cachedFetch), then unpacked
+    const bytes = files.map(({ href }) => self.fetch(href).then((response) => {
+      if (!response.ok) throw new Error(`${href.split("/").pop()}: HTTP ${response.status}`);
+      return response.arrayBuffer();
+    }));
+    for (const [i, { name, href }] of files.entries()) unpack(href, await bytes[i], name);
+    pyodide.runPython("import importlib\nimportlib.invalidate_caches()");
+  } else { // no build-time list of what the figures import: the closure, by name
+    await pyodide.loadPackage((kind === "check" ? [...(manifest.check || [])] : manifest.packages)
+      .concat(wheels), { messageCallback: () => {} });
+  }
   self.fetch = cachedFetch;
   const t2 = performance.now();
   progress(2, steps, "Starting rocketlib");
