@@ -381,6 +381,31 @@ def test_with_the_server_gone_a_loaded_page_starts_from_what_the_browser_kept(br
     live.key("thrust_to_weight", Keys.ARROW_RIGHT)  # and Python draws a move
 
 
+class OtherTypeHandler(PrefixHandler):
+    """Serves .wasm as application/octet-stream, as a host that does not know the type."""
+
+    extensions_map = {**PrefixHandler.extensions_map, ".wasm": "application/octet-stream"}
+
+
+@needs_all
+def test_a_host_that_serves_wasm_under_another_type_still_starts_with_no_error(browser):
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
+                                            partial(OtherTypeHandler, directory=str(HTML)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    own = f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
+    try:
+        browser.get_log("browser")
+        live = _open(browser, own, "13.3")
+        live.start()
+        live.key("thrust_to_weight", Keys.ARROW_RIGHT)
+        _only_the_book(browser, own)  # and no error in the console (the worker's included)
+        wasm = [p for p in PrefixHandler.requests if p.endswith("pyodide.asm.wasm")]
+        assert len(wasm) == 1, wasm  # fetched once, not again after a failed streaming compile
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+
+
 def _in_view(browser, element):
     return browser.execute_script(
         "const r = arguments[0].getBoundingClientRect();"

@@ -71,6 +71,7 @@ async function cachedFetch(resource, options = {}) {
 // read from Cache Storage), so a reload or the next page need not compile it again. A copy in
 // Cache Storage serves when the network is gone.
 let wasm = null; // {href, sha256: base64}, from the manifest
+let keeping = null; // the copy being put into Cache Storage (boot waits for it)
 async function wasmFetch(options) {
   let response;
   try {
@@ -81,7 +82,13 @@ async function wasmFetch(options) {
     throw error;
   }
   if (response.ok && cache && !(await cache.match(wasm.href))) {
-    cache.put(wasm.href, response.clone()).catch(() => {}); // while it compiles
+    keeping = cache.put(wasm.href, response.clone()).catch(() => {}); // while it compiles
+  }
+  if (response.ok && !/^application\/wasm\b/.test(response.headers.get("Content-Type") || "")) {
+    // a host that does not know .wasm: compiled from the bytes, with no code kept, rather
+    // than failing the streaming compile and having Pyodide fetch the file again
+    return new Response(await response.arrayBuffer(),
+      { headers: { "Content-Type": "application/wasm" } });
   }
   return response;
 }
@@ -186,6 +193,7 @@ async function boot(kind) {
     indexURL: new URL("pyodide/", base).href,
     ...(manifest.bytecode ? { stdLibURL: new URL(manifest.bytecode.stdlib, base).href } : {}),
   });
+  await keeping; // the offline copy is kept before the page can be left with Python started
   // live_cells first: host.py imports it when a code cell runs
   pyodide.globals.set("sources",
     pyodide.toPy({ live_cells: await later.cells, live_host: await later.host }));
