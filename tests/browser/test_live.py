@@ -27,6 +27,7 @@ and wrong, what a check loads, a reload, and the downloaded file graded by
 ``python -m rocketlib.grade``.
 """
 
+import contextlib
 import http.server
 import json
 import os
@@ -103,14 +104,29 @@ class PrefixHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
+class OtherTypeHandler(PrefixHandler):
+    """Serves .wasm as application/octet-stream, as a host that does not know the type."""
+
+    extensions_map = {**PrefixHandler.extensions_map, ".wasm": "application/octet-stream"}
+
+
+@contextlib.contextmanager
+def _serving(handler=PrefixHandler):
+    """The book served under PREFIX by ``handler``, on a port of its own; its URL."""
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
+                                            partial(handler, directory=str(HTML)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    try:
+        yield f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+
+
 @pytest.fixture(scope="module")
 def server():
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
-                                            partial(PrefixHandler, directory=str(HTML)))
-    threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
-    httpd.shutdown()
-    httpd.server_close()
+    with _serving() as url:
+        yield url
 
 
 def _requested_urls(driver):
@@ -366,34 +382,17 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
 @needs_all
 def test_with_the_server_gone_a_loaded_page_starts_from_what_the_browser_kept(browser):
     """Offline: the manifest, the packages and the runtime's WebAssembly from Cache Storage."""
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
-                                            partial(PrefixHandler, directory=str(HTML)))
-    threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    own = f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
-    try:
+    with _serving() as own:
         _open(browser, own, "13.3").start()  # a first start keeps the files
         live = _open(browser, own, "13.3")
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
     browser.execute_cdp_cmd("Network.clearBrowserCache", {})  # no HTTP cache to fall back on
     live.start()  # asserts the controls are there
     live.key("thrust_to_weight", Keys.ARROW_RIGHT)  # and Python draws a move
 
 
-class OtherTypeHandler(PrefixHandler):
-    """Serves .wasm as application/octet-stream, as a host that does not know the type."""
-
-    extensions_map = {**PrefixHandler.extensions_map, ".wasm": "application/octet-stream"}
-
-
 @needs_all
 def test_a_host_that_serves_wasm_under_another_type_still_starts_with_no_error(browser):
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
-                                            partial(OtherTypeHandler, directory=str(HTML)))
-    threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    own = f"http://127.0.0.1:{httpd.server_port}{PREFIX}"
-    try:
+    with _serving(OtherTypeHandler) as own:
         browser.get_log("browser")
         live = _open(browser, own, "13.3")
         live.start()
@@ -401,9 +400,6 @@ def test_a_host_that_serves_wasm_under_another_type_still_starts_with_no_error(b
         _only_the_book(browser, own)  # and no error in the console (the worker's included)
         wasm = [p for p in PrefixHandler.requests if p.endswith("pyodide.asm.wasm")]
         assert len(wasm) == 1, wasm  # fetched once, not again after a failed streaming compile
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
 
 
 def _in_view(browser, element):
