@@ -102,7 +102,8 @@ def click(driver, figure_id):
     phases = box.get_attribute("data-live-start")  # today's page says where the time went
     if phases:
         print(f"  {figure_id}: {seconds:.1f} s, " + ", ".join(
-            f"{k} {v / 1e3:.1f} s" for k, v in json.loads(phases).items() if k != "warm"),
+            f"{k} {v / 1e3:.1f} s" if not isinstance(v, bool) else k
+            for k, v in json.loads(phases).items() if v is not False),
             file=sys.stderr)
     return seconds, box
 

@@ -110,6 +110,14 @@ class OtherTypeHandler(PrefixHandler):
     extensions_map = {**PrefixHandler.extensions_map, ".wasm": "application/octet-stream"}
 
 
+class PagesHandler(PrefixHandler):
+    """Says how long a reply stays fresh, as GitHub Pages does (ten minutes)."""
+
+    def end_headers(self):
+        self.send_header("Cache-Control", "max-age=600")
+        super().end_headers()
+
+
 @contextlib.contextmanager
 def _serving(handler=PrefixHandler):
     """The book served under PREFIX by ``handler``, on a port of its own; its URL."""
@@ -349,6 +357,38 @@ def test_figs_13_4_and_13_8_share_one_python_and_read_off_on_the_axis(browser, s
         assert browser.execute_async_script(RUN_AXE) == []
 
 
+KEPT = """
+const [damage, done] = [arguments[0], arguments[arguments.length - 1]];
+(async () => {
+  const found = [];
+  for (const name of (await caches.keys()).filter((n) => n.startsWith("rocketlib-live-"))) {
+    const cache = await caches.open(name);
+    for (const request of await cache.keys()) {
+      if (!/\\/unpacked-[0-9a-f]+\\.bin$/.test(request.url)) continue;
+      found.push(request.url);
+      if (damage) { // one byte of a file changed, the sha256 noted with it left as it was
+        const kept = await cache.match(request);
+        const bytes = new Uint8Array(await kept.arrayBuffer());
+        bytes[bytes.length - 1] ^= 1;
+        await cache.put(request, new Response(bytes, { headers: kept.headers }));
+      }
+    }
+  }
+  return found;
+})().then(done, (error) => done(String(error)));
+"""
+
+
+def _kept(browser, damage=False):
+    """The packages kept as unpacked (worker.js), once there: their URLs in Cache Storage."""
+    return WebDriverWait(browser, 30, poll_frequency=0.2).until(
+        lambda d: d.execute_async_script(KEPT, damage))
+
+
+def _started_from_the_kept_packages(live):
+    return json.loads(live.box.get_attribute("data-live-start"))["kept"]
+
+
 @needs_all
 def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, server):
     live = _open(browser, server, "13.3")
@@ -356,6 +396,7 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
     keys = browser.execute_async_script(
         "caches.keys().then(arguments[arguments.length - 1])")
     assert [k for k in keys if k.startswith("rocketlib-live-")], keys
+    assert _kept(browser)  # the packages as unpacked, kept once the figure is drawn
     # The reload asks the network for the manifest only: the rest comes from Cache Storage,
     # and the runtime's WebAssembly from the HTTP cache (where Chromium keeps its compiled
     # code), the server at most saying it has not changed (304, no body).
@@ -366,6 +407,7 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
                                                   "pyodide.asm.wasm"))] == [], fetched
     sent = [(p, code) for p, code in PrefixHandler.replies if p.endswith("pyodide.asm.wasm")]
     assert all(code == 304 for _, code in sent), sent
+    assert _started_from_the_kept_packages(live)  # written as they were, nothing unzipped
     # Cancel during the start: the book's figure comes back and no Python keeps loading.
     live = _open(browser, server, "13.3")
     static_src = live.image.get_attribute("src")
@@ -381,13 +423,37 @@ def test_a_reload_starts_from_the_cache_and_the_start_can_be_cancelled(browser, 
 
 @needs_all
 def test_with_the_server_gone_a_loaded_page_starts_from_what_the_browser_kept(browser):
-    """Offline: the manifest, the packages and the runtime's WebAssembly from Cache Storage."""
-    with _serving() as own:
+    """Offline: the manifest, the packages and the runtime's WebAssembly from Cache Storage.
+
+    The page and its worker's script stay with the browser as long as the host says they are
+    fresh: without a Cache-Control the browser guesses from their age, and a book built a
+    minute before would have to ask the host again for the worker's script.
+    """
+    with _serving(PagesHandler) as own:
         _open(browser, own, "13.3").start()  # a first start keeps the files
         live = _open(browser, own, "13.3")
     browser.execute_cdp_cmd("Network.clearBrowserCache", {})  # no HTTP cache to fall back on
     live.start()  # asserts the controls are there
     live.key("thrust_to_weight", Keys.ARROW_RIGHT)  # and Python draws a move
+
+
+@needs_all
+def test_packages_kept_as_unpacked_are_used_only_while_their_bytes_are_the_ones_kept(browser):
+    """A damaged copy is dropped: the packages come from their checked files, and are kept anew."""
+    with _serving() as own:  # an origin of its own: nothing kept yet
+        live = _open(browser, own, "13.3")
+        live.start()
+        assert not _started_from_the_kept_packages(live)
+        kept = _kept(browser, damage=True)
+        live = _open(browser, own, "13.3")
+        live.start()
+        assert not _started_from_the_kept_packages(live)
+        live.key("thrust_to_weight", Keys.ARROW_RIGHT)
+        assert _kept(browser) == kept  # made again from the package files
+        live = _open(browser, own, "13.3")
+        live.start()
+        assert _started_from_the_kept_packages(live)
+        _only_the_book(browser, own)
 
 
 @needs_all

@@ -3,8 +3,8 @@
 // cell. It loads Pyodide and the packages the live figures need from the book's own origin
 // (never from anywhere else), keeping every file it fetches in the browser's Cache Storage,
 // so that a reload or the next page starts from there (the runtime's WebAssembly from the
-// HTTP cache, where Chromium keeps its compiled code); a cached file is checked against the
-// sha256 the official lock gives it before it is used.
+// HTTP cache, where Chromium keeps its compiled code, and the packages as unpacked here); a
+// cached file is checked against the sha256 the official lock gives it before it is used.
 //   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
 //                   | {type: "close", id} | {type: "run", id, program, index, code}
 //                   | {type: "statements", id, ids, key, student}
@@ -30,12 +30,12 @@ let cache = null;
 
 const progress = (step, steps, text) => self.postMessage({ type: "progress", step, steps, text });
 
-async function sha256(response) {
-  const digest = await crypto.subtle.digest("SHA-256", await response.clone().arrayBuffer());
-  return btoa(String.fromCharCode(...new Uint8Array(digest)));
-}
+const digest = async (bytes) => new Uint8Array(await crypto.subtle.digest("SHA-256", bytes));
+const hex = (bytes) => [...bytes].map((b) => b.toString(16).padStart(2, "0")).join("");
+const digest64 = async (bytes) => btoa(String.fromCharCode(...(await digest(bytes))));
+const sha256 = async (response) => digest64(await response.clone().arrayBuffer());
 
-const base64 = (hex) => btoa(hex.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16)))
+const base64 = (pin) => btoa(pin.match(/../g).map((h) => String.fromCharCode(parseInt(h, 16)))
   .join(""));
 const sums = new Map(); // URL of a package file -> its sha256 (base64), from the lock
 
@@ -99,13 +99,12 @@ async function wasmFetch(options) {
 const gzipped = new Map(); // URL of the plain file -> {gz: its URL, sha256: hex}
 const prefetched = new Map(); // URL -> the promise of its checked bytes (boot, below)
 async function unzipped(href, options) {
-  const { gz, sha256: hex } = gzipped.get(href);
+  const { gz, sha256: pin } = gzipped.get(href);
   const packed = await cachedFetch(gz, options);
   if (!packed.ok) return packed;
   const bytes = await new Response(packed.body.pipeThrough(new DecompressionStream("gzip")))
     .arrayBuffer();
-  const digest = new Uint8Array(await crypto.subtle.digest("SHA-256", bytes));
-  if ([...digest].map((b) => b.toString(16).padStart(2, "0")).join("") !== hex) {
+  if (hex(await digest(bytes)) !== pin) {
     throw new Error(`${href.split("/").pop()} is not the official file (sha256 differs)`);
   }
   return new Response(bytes, { headers: { "Content-Type": "text/javascript" } });
@@ -156,8 +155,8 @@ function stageFiles(kind) {
   const key = (name) => name.toLowerCase().replace(/[-_.]+/g, "-");
   const entries = (manifest.bytecode ? manifest.bytecode.load : [])
     .filter((p) => kind !== "check" || checks.has(key(p.name)));
-  for (const { file, sha256: hex } of entries) {
-    sums.set(new URL(`pyodide/${file}`, base).href, base64(hex));
+  for (const { file, sha256: pin } of entries) {
+    sums.set(new URL(`pyodide/${file}`, base).href, base64(pin));
   }
   return { entries, wheels: manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href) };
 }
@@ -173,14 +172,18 @@ async function boot(kind) {
       { gz: new URL(entry.gz, base).href, sha256: entry.sha256 });
   }
   self.fetch = cachedFetch; // Pyodide fetches its files with the global fetch
-  // the first stage's package files are read (from the browser's cache, or the network) and
-  // checked while Python starts, not after it
+  // what the first stage unpacks is read (from the browser's cache, or the network) and
+  // checked while Python starts, not after it: the files it kept last time, or else its
+  // package files (a shared library's, loaded by name, in any case)
   const { entries, wheels } = stageFiles(kind);
-  const files = entries.map(({ file }) => new URL(`pyodide/${file}`, base).href);
-  for (const href of files.concat(wheels)) {
-    prefetched.set(href,
-      cachedFetch(href).then((r) => (r.ok ? r.arrayBuffer() : null), () => null));
-  }
+  const href = ({ file }) => new URL(`pyodide/${file}`, base).href;
+  const packages = entries.filter((p) => !p.library).map(href).concat(wheels);
+  const prefetch = (hrefs) => hrefs.forEach((url) => prefetched.set(url,
+    cachedFetch(url).then((r) => (r.ok ? r.arrayBuffer() : null), () => null)));
+  prefetch(entries.filter((p) => p.library).map(href));
+  if (manifest.bytecode) {
+    keptKey(packages).then(keptCopy).then((kept) => { if (!kept) prefetch(packages); });
+  } else prefetch(packages);
   progress(0, 4, `Loading Python (Pyodide ${manifest.pyodide})`);
   later = {
     bytecode: manifest.bytecode && cachedFetch(new URL(manifest.bytecode.site, base)).then((r) => r.arrayBuffer()),
@@ -232,6 +235,91 @@ function unpack(href, bytes, name) {
   if (name) pyodide.loadedPackages[name] = "book";
 }
 
+// The files a stage unpacked (its packages and their bytecode) are kept too, as they lie in
+// site-packages: one entry of this build's Cache Storage, with no compression, named by the
+// package files they came from. Unzipping those (in WebAssembly zlib) was most of a warm
+// start's packages phase; a reload or the next page now writes the kept files straight into
+// Python's file system. The entry is made here, after the first figure is drawn, from files
+// checked against the lock's sha256 as they came; it holds the sha256 of its own bytes, checked
+// before its files are used (a damaged entry is dropped, and the package files used instead).
+const KEPT_SUM = "X-Rocketlib-Sha256"; // the response header that holds it
+const keptCopies = new Map(); // its URL -> the promise of its checked bytes, or null
+const toKeep = []; // {key, paths}: the entries to make when the page is idle
+
+async function keptKey(hrefs) {
+  const names = new TextEncoder().encode([...hrefs].sort().join("\n"));
+  return new URL(`unpacked-${hex((await digest(names)).slice(0, 8))}.bin`, base).href;
+}
+
+function keptCopy(key) {
+  if (!keptCopies.has(key)) {
+    keptCopies.set(key, (async () => {
+      const hit = cache && (await cache.match(key));
+      if (!hit) return null;
+      const bytes = await hit.arrayBuffer();
+      if ((await digest64(bytes)) === hit.headers.get(KEPT_SUM)) return bytes;
+      await cache.delete(key);
+      return null;
+    })().catch(() => null));
+  }
+  return keptCopies.get(key);
+}
+
+// An entry's bytes: the length of its index, the index ([path, size] of each file, as JSON),
+// then the files' bytes, in the index's order. MEMFS keeps each file as a view of them.
+function writeKept(bytes) {
+  const length = new DataView(bytes).getUint32(0);
+  const index = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 4, length)));
+  const folders = new Set();
+  let offset = 4 + length;
+  for (const [path, size] of index) {
+    const folder = path.slice(0, path.lastIndexOf("/"));
+    if (!folders.has(folder)) pyodide.FS.mkdirTree(folder);
+    folders.add(folder);
+    pyodide.FS.writeFile(path, new Uint8Array(bytes, offset, size), { canOwn: true });
+    offset += size;
+  }
+}
+
+function filesUnder(folder, found = []) {
+  for (const name of pyodide.FS.readdir(folder)) {
+    if (name === "." || name === "..") continue;
+    const path = `${folder}/${name}`;
+    if (pyodide.FS.isDir(pyodide.FS.stat(path).mode)) filesUnder(path, found);
+    else found.push(path);
+  }
+  return found;
+}
+
+async function keepUnpacked() {
+  while (toKeep.length) {
+    const { key, paths } = toKeep.shift();
+    const sizes = paths.map((path) => pyodide.FS.stat(path).size);
+    const index = new TextEncoder().encode(
+      JSON.stringify(paths.map((path, i) => [path, sizes[i]])));
+    const bytes = new Uint8Array(4 + index.byteLength + sizes.reduce((a, b) => a + b, 0));
+    new DataView(bytes.buffer).setUint32(0, index.byteLength);
+    bytes.set(index, 4);
+    let offset = 4 + index.byteLength;
+    for (const [i, path] of paths.entries()) { // read into place: no copy of each file
+      const stream = pyodide.FS.open(path, "r");
+      pyodide.FS.read(stream, bytes, offset, sizes[i], 0);
+      pyodide.FS.close(stream);
+      offset += sizes[i];
+    }
+    await cache.put(key, new Response(bytes, { headers: { [KEPT_SUM]: await digest64(bytes) } }));
+  }
+}
+
+// After a stage's unpacking, the import system's caches are cleared as
+// importlib.invalidate_caches() does, but without importing importlib.metadata to clear its
+// own (a third of the packages phase) when nothing has imported it yet.
+const INVALIDATE = `import importlib, sys
+if "importlib.metadata" in sys.modules:
+    importlib.invalidate_caches()
+else:
+    sys.path_importer_cache.clear()`;
+
 async function load(kind) {
   const t1 = performance.now();
   const steps = kind === "check" ? 3 : 4;
@@ -257,13 +345,25 @@ async function load(kind) {
   self.fetch = (resource, options) => { count(String(resource.url || resource)); return cachedFetch(resource, options); };
   progress(1, steps, `Loading ${what}`);
   if (libraries.length) await pyodide.loadPackage(libraries, { messageCallback: () => {} });
-  if (manifest.bytecode) { // each file checked against its sha256 (cachedFetch), then unpacked
+  const key = manifest.bytecode && files.length && (await keptKey(files.map(({ href }) => href)));
+  const kept = key && (await keptCopy(key));
+  let before = null; // the files in site-packages before this stage unpacked its own
+  if (kept) { // the files as a stage unpacked them before, with their bytecode
+    writeKept(kept);
+    for (const { name, href } of files) {
+      unpacked.add(href);
+      if (name) pyodide.loadedPackages[name] = "book";
+    }
+    pyodide.runPython(INVALIDATE);
+  } else if (manifest.bytecode) { // each file checked against its sha256 (cachedFetch), unpacked
+    sitePackages = sitePackages || pyodide.runPython("import site; site.getsitepackages()[0]");
+    before = new Set(filesUnder(sitePackages));
     const bytes = files.map(({ href }) => self.fetch(href).then((response) => {
       if (!response.ok) throw new Error(`${href.split("/").pop()}: HTTP ${response.status}`);
       return response.arrayBuffer();
     }));
     for (const [i, { name, href }] of files.entries()) unpack(href, await bytes[i], name);
-    pyodide.runPython("import importlib\nimportlib.invalidate_caches()");
+    pyodide.runPython(INVALIDATE);
   } else { // no build-time list of what the figures import: the closure, by name
     await pyodide.loadPackage((kind === "check" ? [...(manifest.check || [])] : manifest.packages)
       .concat(wheels), { messageCallback: () => {} });
@@ -271,9 +371,12 @@ async function load(kind) {
   self.fetch = cachedFetch;
   const t2 = performance.now();
   progress(2, steps, "Starting rocketlib");
-  if (manifest.bytecode) {
+  if (before) {
     pyodide.globals.set("bytecode", await later.bytecode);
     pyodide.runPython(UNPACK);
+    if (cache && key) {
+      toKeep.push({ key, paths: filesUnder(sitePackages).filter((path) => !before.has(path)) });
+    }
   }
   if (kind === "draw") {
     pyodide.runPython('import matplotlib\nmatplotlib.use("agg")');
@@ -287,7 +390,7 @@ del fontlist`);
     }
   }
   progress(steps - 1, steps, kind === "check" ? "Checking" : "Drawing the figure");
-  return { packages: t2 - t1, imports: performance.now() - t2 };
+  return { packages: t2 - t1, imports: performance.now() - t2, kept: Boolean(kept) };
 }
 
 // The stages up to `kind`, each started once; their timing, and whether all had run before.
@@ -418,5 +521,6 @@ self.onmessage = ({ data }) => {
     } catch (error) {
       self.postMessage({ type: "error", id: data.id, text: String((error && error.message) || error) });
     }
+    if (toKeep.length) setTimeout(() => { queue = queue.then(keepUnpacked).catch(() => {}); });
   });
 };
