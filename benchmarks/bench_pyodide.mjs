@@ -50,7 +50,8 @@ async function measure(which) {
     for (const file of packages.concat(wheels)) {
       pyodide.unpackArchive(new Uint8Array(fs.readFileSync(file)), "zip", { extractDir: site });
     }
-    pyodide.runPython("import importlib\nimportlib.invalidate_caches()");
+    // worker.js's INVALIDATE: the import caches cleared, importlib.metadata not imported
+    pyodide.runPython("import sys\nsys.path_importer_cache.clear()");
   } else {
     await pyodide.loadPackage(packages, { messageCallback: () => {} });
     await pyodide.loadPackage(wheels, { messageCallback: () => {} });
