@@ -66,3 +66,16 @@ except ModuleNotFoundError as error:
     print(error.name)
 """)
     assert out.split() == ["False", "True", "scipy"]
+
+
+def test_an_early_start_imports_what_the_figures_draw_with_and_opens_none():
+    # the worker's early start (the reader asked for Python as each page opens): after it,
+    # a click only builds its figure
+    out = _run("""
+h = host.Host()
+explorers = h.prepare()
+from rocketlib.widgets import EXPLORERS
+print(explorers is EXPLORERS, sorted(explorers) == ["fig-13-3", "fig-13-4", "fig-13-8"],
+      "ambiance" in sys.modules, "matplotlib.figure" in sys.modules, h.clients == {})
+""")
+    assert out.split() == ["True"] * 5

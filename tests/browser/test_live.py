@@ -456,6 +456,33 @@ def test_packages_kept_as_unpacked_are_used_only_while_their_bytes_are_the_ones_
         _only_the_book(browser, own)
 
 
+def _python_started(browser):
+    return browser.execute_script("return document.documentElement.dataset.livePython")
+
+
+@needs_all
+def test_a_reader_who_asks_has_python_started_as_each_live_page_opens(browser):
+    with _serving() as own:  # an origin of its own: its own localStorage
+        live = _open(browser, own, "13.3")
+        live.start()
+        tick = live.box.find_element(By.CSS_SELECTOR, ".live-early input")
+        assert not tick.is_selected()  # off unless asked for
+        tick.click()
+        live = _open(browser, own, "13.3")  # Python starts with no click
+        WebDriverWait(browser, 60, poll_frequency=0.2).until(lambda d: _python_started(d))
+        assert _runtime_requests(_requested_urls(browser))
+        live.start()
+        assert json.loads(live.box.get_attribute("data-live-start"))["warm"]
+        live.key("thrust_to_weight", Keys.ARROW_RIGHT)
+        tick = live.box.find_element(By.CSS_SELECTOR, ".live-early input")
+        assert tick.is_selected()
+        tick.click()  # and off again: nothing of the runtime before the next click
+        live = _open(browser, own, "13.4")  # the next page
+        time.sleep(2)
+        assert not _runtime_requests(_requested_urls(browser)) and not _python_started(browser)
+        _only_the_book(browser, own)
+
+
 @needs_all
 def test_a_host_that_serves_wasm_under_another_type_still_starts_with_no_error(browser):
     with _serving(OtherTypeHandler) as own:

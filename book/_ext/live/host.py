@@ -160,13 +160,22 @@ class Host:
         # a seed is a 64-bit int, more than a JavaScript number holds: sent as its digits
         return json.dumps({"seed": None if seed is None else str(seed), "parts": parts})
 
-    def open(self, client, figure_id, narrow):
-        """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""
+    def prepare(self):
+        """Import what the figures draw with, before any is asked for; their registry.
+
+        The worker calls this at once when the reader asked for Python to start as each page
+        opens, so that a click only builds the figure.
+        """
         from rocketlib.widgets import EXPLORERS  # here: a page that only checks draws nothing
 
         import_ambiance()
+        return EXPLORERS
+
+    def open(self, client, figure_id, narrow):
+        """Start the explorer of figure ``figure_id`` as ``client``; its controls and state."""
+        explorers = self.prepare()
         started = time.perf_counter()
-        explorer = EXPLORERS[figure_id].explorer(narrow=bool(narrow))
+        explorer = explorers[figure_id].explorer(narrow=bool(narrow))
         self.clients[client] = explorer
         return json.dumps({"controls": explorer.describe(), "state": explorer.state(),
                            "ms": (time.perf_counter() - started) * 1e3})

@@ -1,7 +1,8 @@
 // The live book, page side. The page reads without this script: the static figure is
 // the figure. With it, each [data-live-figure] button (hidden until this script runs,
 // so no dead button is ever shown) runs the figure's explorer in Python in this browser
-// on a click, and nothing is downloaded before that click. One Python (worker.js) serves
+// on a click, and nothing is downloaded before that click (unless the reader asked for
+// Python to start as each page opens: startsEarly below). One Python (worker.js) serves
 // every live figure of the page: the first click starts it, the next ones only open their
 // explorer in it. The explorer's controls are drawn here as plain HTML inputs from the
 // description Python gives; each move is sent back to Python, which checks the value,
@@ -34,6 +35,7 @@
         clients.forEach((client) => client.progress(data));
       } else if (clients.has(data.id)) clients.get(data.id)[data.type](data);
       else if (data.type === "error" && data.id == null) clients.forEach((client) => client.error(data));
+      else if (data.type === "started") document.documentElement.dataset.livePython = "started";
     };
     worker.onerror = (event) => {
       event.preventDefault();
@@ -42,6 +44,20 @@
     };
     return worker;
   }
+
+  // A reader may ask for Python to start as each page with a live part opens, from what the
+  // browser kept, so that a figure comes live soon after its click: off unless the reader
+  // ticks the box under a live figure; the choice is kept in this site's localStorage.
+  const EARLY = "rocketlib-live-early";
+  const startsEarly = () => {
+    try { return localStorage.getItem(EARLY) === "1"; } catch (error) { return false; }
+  };
+  const setEarly = (on) => {
+    try {
+      if (on) localStorage.setItem(EARLY, "1");
+      else localStorage.removeItem(EARLY);
+    } catch (error) { /* storage refused (a private window): the box only holds for this page */ }
+  };
 
   function stopPython() {
     if (worker) worker.terminate();
@@ -188,7 +204,15 @@
     stop.type = "button";
     stop.className = "live-stop";
     stop.textContent = "Stop and show the book's figure";
-    panel.append(message, readout, form, stop);
+    const early = document.createElement("label");
+    early.className = "live-early";
+    const tick = document.createElement("input");
+    tick.type = "checkbox";
+    tick.checked = startsEarly();
+    tick.addEventListener("change", () => setEarly(tick.checked));
+    early.append(tick, " Start Python as soon as a live page opens, so that figures come " +
+      "live sooner");
+    panel.append(message, readout, form, stop, early);
 
     const rows = new Map(); // control name -> its row
     let url = null;
@@ -484,6 +508,11 @@
   };
 
   const ready = () => {
+    const live = document.querySelector("[data-live-figure], [data-live-cell]");
+    const saving = navigator.connection && navigator.connection.saveData;
+    if (live && startsEarly() && !servedAsFile && !saving) {
+      python().postMessage({ type: "start", kind: "draw" });
+    }
     document.querySelectorAll("[data-live-cell]").forEach((box) => {
       box.hidden = false;
       box.querySelector(".live-cell-edit")

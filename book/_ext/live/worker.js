@@ -5,11 +5,13 @@
 // so that a reload or the next page starts from there (the runtime's WebAssembly from the
 // HTTP cache, where Chromium keeps its compiled code, and the packages as unpacked here); a
 // cached file is checked against the sha256 the official lock gives it before it is used.
-//   page -> worker: {type: "open", id, figure, narrow} | {type: "set", id, values}
+//   page -> worker: {type: "start", kind: "draw"}   (as the page opens, if the reader asked)
+//                   | {type: "open", id, figure, narrow} | {type: "set", id, values}
 //                   | {type: "close", id} | {type: "run", id, program, index, code}
 //                   | {type: "statements", id, ids, key, student}
 //                   | {type: "check", id, exercise, answers: {part: [text, unit]}, key, student}
 //   worker -> page: {type: "progress", step, steps, text}   (the start, for every client)
+//                   | {type: "started"}   (the stages of an early start have all run)
 //                   | {type: "ready", id, controls, state, frame, timing}
 //                   | {type: "frame", id, state, frame, timing} | {type: "error", id, text}
 //                   | {type: "ran", id, outputs, images, ran, ms}   (a code cell's run)
@@ -512,7 +514,11 @@ let queue = Promise.resolve(); // one message at a time, in order
 self.onmessage = ({ data }) => {
   queue = queue.then(async () => {
     try {
-      if (data.type === "open") await open(data);
+      if (data.type === "start") { // an early start: all but the figure itself
+        await start(data.kind);
+        if (data.kind === "draw") host.prepare();
+        self.postMessage({ type: "started" });
+      } else if (data.type === "open") await open(data);
       else if (data.type === "set") await set(data);
       else if (data.type === "run") await run(data);
       else if (data.type === "check") await check(data);
