@@ -10,7 +10,10 @@ profile (nothing cached), a reader's visit, timed from the click to the live fig
    new image on the page (in the page: a key listener and the image's load event);
 3. reload: the same page again, and a click;
 4. next page: the page of Figs 13.4 and 13.8, a click on Fig. 13.8 (moves timed too);
-5. second figure: a click on Fig. 13.4 on that page (moves timed too).
+5. second figure: a click on Fig. 13.4 on that page (moves timed too);
+6. early start: the reader asks for Python to start as each live page opens (live.js keeps
+   that in localStorage; the old page has no such choice), opens Fig. 13.3's page again and
+   clicks READING seconds later.
 
 Also the bytes the first click had the browser fetch (the server's log, each file once)
 and the size of ``_static/live`` (the old one: what its build shipped, from its lists). The
@@ -43,6 +46,8 @@ from selenium.webdriver.support.ui import WebDriverWait
 from rocketlib.widgets import EXPLORERS
 
 ROOT = Path(__file__).resolve().parents[1]
+READING = 3  # seconds between a page's load and the click, in the early-start visit
+EARLY = "rocketlib-live-early"  # live.js: the reader's choice, in localStorage
 
 HTML = ROOT / "_build" / "html"
 PAGES = {"fig-13-3": "book/13_4b_gravity_turn.html",
@@ -146,6 +151,10 @@ def visit(url, log, root):
         result["move 13.8"] = statistics.median(moves(driver, box))
         result["second figure"], box = click(driver, "fig-13-4")
         result["move 13.4"] = statistics.median(moves(driver, box))
+        driver.execute_script(f"localStorage.setItem('{EARLY}', '1')")
+        driver.get(url + PAGES["fig-13-3"])
+        time.sleep(READING)
+        result["early start"], _ = click(driver, "fig-13-3")
         return result
     finally:
         driver.quit()
@@ -180,6 +189,7 @@ def main():
     rows = [("click -> live, cold [s]", "cold", 1), ("  reload [s]", "reload", 1),
             ("  next page [s]", "next page", 1), ("  second figure, same page [s]",
                                                   "second figure", 1),
+            (f"  early start, click {READING} s in [s]", "early start", 1),
             ("slider -> image, Fig. 13.3 [ms]", "move 13.3", 0),
             ("  Fig. 13.4 [ms]", "move 13.4", 0), ("  Fig. 13.8 [ms]", "move 13.8", 0),
             ("bytes fetched by the click [MB]", "bytes", 1e-6)]

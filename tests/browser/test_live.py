@@ -474,6 +474,10 @@ def test_a_reader_who_asks_has_python_started_as_each_live_page_opens(browser):
         live.start()
         assert json.loads(live.box.get_attribute("data-live-start"))["warm"]
         live.key("thrust_to_weight", Keys.ARROW_RIGHT)
+        browser.get(own + ANSWERS_PAGE)  # a page of answer boxes only: it starts too
+        WebDriverWait(browser, 60, poll_frequency=0.2).until(lambda d: _python_started(d))
+        live = _open(browser, own, "13.3")
+        live.start()
         tick = live.box.find_element(By.CSS_SELECTOR, ".live-early input")
         assert tick.is_selected()
         tick.click()  # and off again: nothing of the runtime before the next click

@@ -508,10 +508,13 @@
   };
 
   const ready = () => {
-    const live = document.querySelector("[data-live-figure], [data-live-cell]");
+    // an early start (if asked for): what the page's live parts need, a figure's or a code
+    // cell's matplotlib, or an answer box's numpy only
+    const kind = document.querySelector("[data-live-figure], [data-live-cell]") ? "draw"
+      : document.querySelector("form.rl-answers") ? "check" : null;
     const saving = navigator.connection && navigator.connection.saveData;
-    if (live && startsEarly() && !servedAsFile && !saving) {
-      python().postMessage({ type: "start", kind: "draw" });
+    if (kind && startsEarly() && !servedAsFile && !saving) {
+      python().postMessage({ type: "start", kind });
     }
     document.querySelectorAll("[data-live-cell]").forEach((box) => {
       box.hidden = false;
