@@ -209,7 +209,12 @@
     const tick = document.createElement("input");
     tick.type = "checkbox";
     tick.checked = startsEarly();
-    tick.addEventListener("change", () => setEarly(tick.checked));
+    tick.addEventListener("change", () => { // the same choice under every figure of the page
+      setEarly(tick.checked);
+      document.querySelectorAll(".live-early input").forEach((other) => {
+        other.checked = tick.checked;
+      });
+    });
     early.append(tick, " Start Python as soon as a live page opens, so that figures come " +
       "live sooner");
     panel.append(message, readout, form, stop, early);

@@ -315,7 +315,7 @@ async function keepUnpacked() {
 
 // After a stage's unpacking, the import system's caches are cleared as
 // importlib.invalidate_caches() does, but without importing importlib.metadata to clear its
-// own (a third of the packages phase) when nothing has imported it yet.
+// own (0.2–0.3 s in Node) when nothing has imported it yet.
 const INVALIDATE = `import importlib, sys
 if "importlib.metadata" in sys.modules:
     importlib.invalidate_caches()
