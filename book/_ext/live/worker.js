@@ -151,7 +151,9 @@ let later = null; // files fetched while Python starts
 const stages = new Map(); // "check" | "draw" -> the promise of its timing
 
 // The package files of a stage (runtime.py's bytecode.load, with the lock's sha256; all of
-// them for "draw", numpy's closure for "check"): their URLs, each sha256 noted in `sums`.
+// them for "draw", numpy's closure for "check"), each sha256 noted in `sums`: the entries,
+// the wheels' URLs, and the files unpacked ({name, href}: the packages loaded by URL, then
+// the wheels; a shared library loads by name).
 function stageFiles(kind) {
   const checks = new Set(manifest.check || []); // the lock's keys: normalized names
   const key = (name) => name.toLowerCase().replace(/[-_.]+/g, "-");
@@ -160,7 +162,11 @@ function stageFiles(kind) {
   for (const { file, sha256: pin } of entries) {
     sums.set(new URL(`pyodide/${file}`, base).href, base64(pin));
   }
-  return { entries, wheels: manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href) };
+  const wheels = manifest.wheels.map((w) => new URL(`wheels/${w}`, base).href);
+  const files = entries.filter((p) => !p.library)
+    .map(({ name, file }) => ({ name, href: new URL(`pyodide/${file}`, base).href }))
+    .concat(wheels.map((href) => ({ name: null, href })));
+  return { entries, wheels, files };
 }
 
 async function boot(kind) {
@@ -177,12 +183,12 @@ async function boot(kind) {
   // what the first stage unpacks is read (from the browser's cache, or the network) and
   // checked while Python starts, not after it: the files it kept last time, or else its
   // package files (a shared library's, loaded by name, in any case)
-  const { entries, wheels } = stageFiles(kind);
-  const href = ({ file }) => new URL(`pyodide/${file}`, base).href;
-  const packages = entries.filter((p) => !p.library).map(href).concat(wheels);
+  const { entries, files } = stageFiles(kind);
+  const packages = files.map(({ href }) => href);
   const prefetch = (hrefs) => hrefs.forEach((url) => prefetched.set(url,
     cachedFetch(url).then((r) => (r.ok ? r.arrayBuffer() : null), () => null)));
-  prefetch(entries.filter((p) => p.library).map(href));
+  prefetch(entries.filter((p) => p.library)
+    .map(({ file }) => new URL(`pyodide/${file}`, base).href));
   if (manifest.bytecode) {
     keptKey(packages).then(keptCopy).then((kept) => { if (!kept) prefetch(packages); });
   } else prefetch(packages);
@@ -330,12 +336,11 @@ async function load(kind) {
   // packages it never imports to draw), or else the closure, by name; a check takes only
   // those of numpy (pins.toml). A shared library (OpenBLAS, under scipy, where a figure needs
   // it) loads by name only, and first: the packages loaded by URL do not wait for it.
-  const { entries, wheels } = stageFiles(kind);
+  const staged = stageFiles(kind);
+  const { entries, wheels } = staged;
   const libraries = entries.filter((p) => p.library).map((p) => p.library);
-  const files = entries.filter((p) => !p.library)
-    .map(({ name, file }) => ({ name, href: new URL(`pyodide/${file}`, base).href }))
-    .concat(wheels.map((href) => ({ name: null, href })))
-    .filter(({ href }) => !unpacked.has(href)); // a check's stage unpacked them already
+  // a check's stage unpacked some of them already
+  const files = staged.files.filter(({ href }) => !unpacked.has(href));
   let loaded = 0;
   const total = libraries.length + (manifest.bytecode ? files.length
     : (kind === "check" ? (manifest.check || []).length : manifest.packages.length) + wheels.length);
