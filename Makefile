@@ -26,7 +26,7 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser \
 	check-built lab serve bench lock clean clean-notebooks test-live test-portable unit-pyodide \
-	bench-live bench-live-browser bench-answers-browser live-runtime test-classroom test-pages \
+	bench-live bench-live-browser bench-lite-browser bench-answers-browser live-runtime test-classroom test-pages \
 	serve-student pdf pdf-student test-pdf instructor-pack gradescope FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
@@ -286,6 +286,17 @@ bench-live: $(STAMP)
 # reload, next page, second figure; slider -> new image; the bytes a click fetches.
 bench-live-browser: book
 	LIVE_BASELINE=$(LIVE_BASELINE) PYTHONPATH=tools:book/_ext $(BIN)/python benchmarks/bench_live_browser.py
+
+# The notebooks in JupyterLite, headless Chromium: today's book and the book at LIVE_BASELINE
+# (built once by that commit's own `make book`, in a git worktree under .cache/): the first
+# verdicts of an exercise notebook, cold, and Run All of each chapter notebook.
+LITE_BASELINE_DIR := .cache/lite-baseline
+bench-lite-browser: book
+	test -f $(LITE_BASELINE_DIR)/_build/html/_lite/notebooks/index.html || { \
+		test -d $(LITE_BASELINE_DIR) || git worktree add --detach $(LITE_BASELINE_DIR) $(LIVE_BASELINE); \
+		$(MAKE) -C $(LITE_BASELINE_DIR) book; }
+	PYTHONPATH=tools:book/_ext:benchmarks $(BIN)/python benchmarks/bench_lite_browser.py \
+		--old $(LITE_BASELINE_DIR)/_build/html
 
 # The exercises' answer boxes in headless Chromium: the first verdict cold, later verdicts,
 # after a reload, and the bytes the first check fetches (with the live Fig. 13.3 for scale).

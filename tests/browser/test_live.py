@@ -38,9 +38,10 @@ from functools import partial
 from pathlib import Path
 
 import chromium  # tools/chromium.py
+import lite_driver  # tools/lite_driver.py
 import pytest
 from live import lite  # book/_ext/live/lite.py: the autosave interval
-from selenium.common.exceptions import TimeoutException, WebDriverException
+from selenium.common.exceptions import WebDriverException
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
@@ -545,39 +546,6 @@ needs_lite = pytest.mark.skipif(
     reason="in make test-live (LIVE_ALL=1), where the book was built with JupyterLite")
 RUN_ALL_S = 300  # at most, per notebook: the kernel's start, rocketlib's install, every cell
 
-# get / put / delete / clear the store of saved files; a database that is not there stays so
-_FILES = """
-const [name, action, key, value, done] = arguments;
-const open = indexedDB.open(name);
-open.onupgradeneeded = () => open.transaction.abort();
-open.onerror = () => done(null);
-open.onsuccess = () => {
-  const db = open.result;
-  if (!db.objectStoreNames.contains("files")) { db.close(); done(null); return; }
-  const tx = db.transaction("files", action === "get" ? "readonly" : "readwrite");
-  const store = tx.objectStore("files");
-  const request = {get: () => store.get(key), put: () => store.put(value, key),
-                   delete: () => store.delete(key), clear: () => store.clear()}[action]();
-  tx.oncomplete = () => { db.close(); done(request.result === undefined ? null : request.result); };
-  tx.onerror = () => { db.close(); done("failed: " + tx.error); };
-};
-"""
-
-
-def _files(browser, action, key=None, value=None):
-    return browser.execute_async_script(_FILES, STORAGE, action, key, value)
-
-
-def _menu(browser, menu, item):
-    """Choose menu > item from JupyterLite's menu bar, as a reader does."""
-    WebDriverWait(browser, 30).until(lambda d: [
-        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-MenuBar-item")
-        if e.text == menu])[0].click()
-    WebDriverWait(browser, 10).until(lambda d: [
-        e for e in d.find_elements(By.CSS_SELECTOR, ".lm-Menu-item")
-        if e.text.startswith(item)])[0].click()
-
-
 def _open_from_its_page(browser, server, name):
     """The page's launcher link, followed: the notebook open in JupyterLite."""
     browser.get(server + f"book/{name.removesuffix('.ipynb')}.html")
@@ -585,40 +553,6 @@ def _open_from_its_page(browser, server, name):
     assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
     browser.get(link.get_attribute("href"))
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
-
-
-def _idle(browser):
-    return browser.execute_script(
-        "const s = document.querySelector('.jp-Notebook-ExecutionIndicator');"
-        "return s !== null && s.dataset.status === 'idle' && ![...document.querySelectorAll("
-        "'.jp-InputArea-prompt')].some(e => e.textContent.includes('*'))")
-
-
-def _run_all(browser, name):
-    """Run > Run All Cells, then File > Save: the notebook as run, read back from the browser.
-
-    Cells below the first screen join the page only in idle time (JupyterLab's windowing), so
-    the verdict comes from the saved notebook: every code cell run, or the error output where
-    Run All stopped.
-    """
-    _menu(browser, "Run", "Run All Cells")
-    deadline = time.monotonic() + RUN_ALL_S
-    while True:
-        left = deadline - time.monotonic()
-        try:
-            WebDriverWait(browser, max(left, 1), poll_frequency=0.5).until(_idle)
-        except TimeoutException:
-            pytest.fail(f"{name}: Run All did not finish within {RUN_ALL_S} s")
-        _files(browser, "delete", name)
-        _menu(browser, "File", "Save Notebook")
-        saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(
-            lambda d: _files(d, "get", name))["content"]
-        code = [c for c in saved["cells"] if c["cell_type"] == "code"]
-        errors = [o for c in code for o in c["outputs"] if o["output_type"] == "error"]
-        if errors or all(c["execution_count"] for c in code):
-            return saved, errors
-        if time.monotonic() > deadline:
-            pytest.fail(f"{name}: Run All did not finish within {RUN_ALL_S} s")
 
 
 def _text(value):
@@ -639,9 +573,9 @@ def test_run_all_in_jupyterlite(browser, server, name):
     browser.get_log("performance")
     PrefixHandler.requests.clear()
     _open_from_its_page(browser, server, name)
-    _files(browser, "clear")  # no saved copy of an earlier test
+    lite_driver.files(browser, STORAGE, "clear")  # no saved copy of an earlier test
     started = time.perf_counter()
-    saved, errors = _run_all(browser, name)
+    saved, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
     elapsed = time.perf_counter() - started
     assert not errors, "\n".join(f"{e['ename']}: {e['evalue']}" for e in errors)
     streams = "\n".join(_text(o.get("text", "")) for c in saved["cells"]
@@ -670,8 +604,8 @@ def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
     browser.get_log("performance")
     PrefixHandler.requests.clear()
     _open_from_its_page(browser, server, name)
-    _files(browser, "clear")
-    _, errors = _run_all(browser, name)
+    lite_driver.files(browser, STORAGE, "clear")
+    _, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
     assert not errors
     # scroll down through the windowed notebook until the explorer's controls are on the page
     handles = []
@@ -731,9 +665,10 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     browser.get_log("performance")
     PrefixHandler.requests.clear()
     _open_from_its_page(browser, server, name)
-    _files(browser, "clear")
-    _menu(browser, "File", "Save Notebook")
-    saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(lambda d: _files(d, "get", name))
+    lite_driver.files(browser, STORAGE, "clear")
+    lite_driver.menu(browser, "File", "Save Notebook")
+    saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(
+        lambda d: lite_driver.files(d, STORAGE, "get", name))
     # JupyterLab's save keeps the served notebook's version
     assert saved["content"]["metadata"]["book_version"] == versions[name]
 
@@ -749,7 +684,7 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     saved["content"]["metadata"]["book_version"] = "0" * 16
     first = next(c for c in saved["content"]["cells"] if c["cell_type"] == "markdown")
     first["source"] = mark + "\n\n" + _text(first["source"])
-    _files(browser, "put", name, saved)
+    lite_driver.files(browser, STORAGE, "put", name, saved)
     browser.refresh()
     box = WebDriverWait(browser, 60).until(notice)[0]
     assert "newer version" in box.text
@@ -762,16 +697,17 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
         staleness_of(box))
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
     copy = name.replace(".ipynb", " (your copy).ipynb")
-    kept = _files(browser, "get", copy)
+    kept = lite_driver.files(browser, STORAGE, "get", copy)
     assert kept and mark in json.dumps(kept["content"]), "the reader's copy was not kept"
-    assert _files(browser, "get", name) is None, "the old copy is still under the book's name"
+    assert lite_driver.files(browser, STORAGE, "get", name) is None, \
+        "the old copy is still under the book's name"
     time.sleep(3)
     assert not notice(browser)
     assert mark not in _title_cell(browser), "the page still shows the reader's copy"
     browser.get(server + "_lite/tree/index.html")
     WebDriverWait(browser, 60).until(lambda d: copy in d.find_element(By.TAG_NAME, "body").text)
     _check_only_the_books_origin(browser, server)
-    _files(browser, "clear")
+    lite_driver.files(browser, STORAGE, "clear")
 
 
 def test_opened_as_a_file_the_live_button_says_it_needs_a_server(browser):
@@ -794,7 +730,7 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     browser.get_log("performance")  # only this test's requests are checked below
     PrefixHandler.requests.clear()
     _open_from_its_page(browser, server, name)
-    _files(browser, "clear")
+    lite_driver.files(browser, STORAGE, "clear")
     browser.refresh()
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-CodeCell"))
 
@@ -809,7 +745,7 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
         type_the_mark)
     # no save asked for: the autosave (book/_ext/live/lite.py, AUTOSAVE_S) keeps it
     saved = WebDriverWait(browser, 3 * lite.AUTOSAVE_S, poll_frequency=0.5).until(
-        lambda d: (_files(d, "get", name) or {}).get("content"))
+        lambda d: (lite_driver.files(d, STORAGE, "get", name) or {}).get("content"))
     assert mark in json.dumps(saved), "the autosave did not keep the edit"
     browser.refresh()
     WebDriverWait(browser, 90, poll_frequency=0.5).until(lambda d: mark in d.execute_script(
@@ -829,7 +765,7 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     WebDriverWait(browser, 30, poll_frequency=0.5).until(lambda d: downloaded.exists())
     assert mark in downloaded.read_text(encoding="utf-8")
     _check_only_the_books_origin(browser, server)
-    _files(browser, "clear")
+    lite_driver.files(browser, STORAGE, "clear")
 
 
 def _live_cell(browser, starts_with):
