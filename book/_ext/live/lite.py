@@ -21,7 +21,13 @@ keeping the reader's copy under another name.
 The kernel (jupyterlite-pyodide-kernel 0.6.1) installs ssl, sqlite3, ipykernel, comm,
 pyodide_kernel, jedi and ipython before it starts; the shipped Pyodide lock must list
 each (``lite_pyodide_packages`` in pins.toml), or the start fails with the error shown
-only in JupyterLite's log console.
+only in JupyterLite's log console. Those of the lock it installs one after another, each
+a round of piplite's resolver; given to ``loadPyodide`` instead (:data:`PRELOAD`, with
+what every notebook's first cell installs with rocketlib), they load in one batch as
+Python starts, each checked against the lock's sha256, and the kernel skips its own
+install of them. Python's standard library comes from the live figures' copy
+(``live-stdlib.zip``: each file as Pyodide ships it, with the bytecode of what the
+figures import), so those modules are not compiled again at each start either.
 """
 
 from __future__ import annotations
@@ -35,6 +41,8 @@ import tempfile
 from pathlib import Path
 
 import nbformat
+
+from .runtime import PINS
 
 VERSION_KEY = "book_version"  # notebook metadata: the book's version of the notebook
 VERSIONS = "book-versions.json"  # notebook file name -> its version, beside the app pages
@@ -83,9 +91,17 @@ def version(nb: dict) -> str:
 
 
 AUTOSAVE_S = 5  # JupyterLite saves a notebook's edits this many seconds after they are made
+# Loaded by loadPyodide as the kernel's Python starts: what the kernel's worker would install
+# itself, by these very names (micropip, then by piplite ssl, sqlite3, jedi, ipython; its
+# ipykernel, comm and pyodide_kernel are not in Pyodide's lock and come from its own index),
+# then what rocketlib's wheel needs of Pyodide's packages (pins.toml [book]).
+PRELOAD = ["micropip", "ssl", "sqlite3", "jedi", "ipython", *PINS["book"]["pyodide_packages"]]
 
 
-def _config(runtime: str) -> dict:
+def _config(runtime: str, stdlib: str | None) -> dict:
+    options = {"packages": PRELOAD}
+    if stdlib:  # an option whose name ends in URL is taken relative to _lite/
+        options["stdLibURL"] = f"../{runtime}/{stdlib}"
     return {
         "jupyter-lite-schema-version": 0,
         "jupyter-config-data": {
@@ -95,6 +111,7 @@ def _config(runtime: str) -> dict:
                     # app pages sit one level below _lite/, next to _static/
                     "pyodideUrl": f"../../{runtime}/pyodide/pyodide.js",
                     "disablePyPIFallback": True,
+                    "loadPyodideOptions": options,
                 }
             },
             # Every cell on the page (those below the first screen attached in idle time),
@@ -132,7 +149,9 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
             (contents / path.name).write_text(
                 json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
         relative = runtime_dir.relative_to(outdir).as_posix()
-        (lite_dir / "jupyter-lite.json").write_text(json.dumps(_config(relative), indent=1))
+        bytecode = json.loads((runtime_dir / "manifest.json").read_text()).get("bytecode")
+        (lite_dir / "jupyter-lite.json").write_text(
+            json.dumps(_config(relative, bytecode and bytecode["stdlib"]), indent=1))
         command = [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir),
                    "--contents", str(contents), "--output-dir", str(target),
                    "--apps", "notebooks", "--apps", "tree", "--no-sourcemaps",
