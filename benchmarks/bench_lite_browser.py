@@ -11,9 +11,10 @@ profile (nothing cached), a reader's visit:
 2. Run All of each chapter notebook (13_*), each opened from its own page's launcher in the
    same profile, timed from Run All to its end.
 
-The end of Run All is read from the notebook as saved (every code cell run, no error). The
-visits alternate old and new (``--rounds``, 1 by default). These are measurements, not tests:
-nothing fails, except a notebook that stops with an error.
+The end of Run All is read from the notebook as saved: every code cell run, or the error
+where it stopped (such a notebook gets no time, and the table counts it). The visits
+alternate old and new (``--rounds``, 1 by default). These are measurements, not tests:
+nothing fails.
 
 Run: ``.venv/bin/python benchmarks/bench_lite_browser.py --old OLD_HTML [--rounds N]``
 """
@@ -46,7 +47,8 @@ def chapters(site):
 
 
 def open_from_its_page(driver, url, name):
-    """The page's launcher link, followed; the seconds until the notebook's cells are there."""
+    """Follow the page's launcher link; when it was followed (perf_counter), once the
+    notebook's cells are there."""
     driver.get(url + f"book/{name.removesuffix('.ipynb')}.html")
     link = driver.find_element(By.CSS_SELECTOR, f'[data-live-notebook="{name}"]')
     started = time.perf_counter()
@@ -62,7 +64,10 @@ def run_all(driver, name):
 
 
 def visit(site):
-    """One reader's visit to ``site`` in a fresh profile: {what: seconds}."""
+    """One reader's visit to ``site`` in a fresh profile.
+
+    Returns ({what: seconds, or None where Run All stopped}, [the errors it stopped on]).
+    """
     httpd, url, _ = serve(site)
     with tempfile.TemporaryDirectory() as profile:
         driver = chromium.start(profile=Path(profile), window=(1280, 900))
