@@ -26,8 +26,8 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 
 .PHONY: book book-student test lint prose unit nbval check-book check-student browser \
 	check-built lab serve bench lock clean clean-notebooks test-live test-portable unit-pyodide \
-	bench-live bench-live-browser bench-lite-browser bench-answers-browser live-runtime test-classroom test-pages \
-	serve-student pdf pdf-student test-pdf instructor-pack gradescope FORCE
+	bench-live bench-live-browser bench-lite-browser bench-answers-browser live-runtime \
+	test-classroom test-pages serve-student pdf pdf-student test-pdf instructor-pack gradescope FORCE
 
 # uv (the hash-pinned lock tool below) installs the whole lock into the venv as it is,
 # --require-hashes --no-deps: the lock is the complete closure, markers for every platform, and
