@@ -32,8 +32,6 @@ from pathlib import Path
 import chromium  # tools/: make puts tools/ and book/_ext on PYTHONPATH
 import lite_driver
 from bench_live_browser import serve  # beside this script, so on the path as Python starts it
-from selenium.webdriver.common.by import By
-from selenium.webdriver.support.ui import WebDriverWait
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -44,17 +42,6 @@ BUDGETS = {"first verdicts": 30.0, "chapter notebook": 45.0}  # issue 16, item 4
 
 def chapters(site):
     return sorted(p.name for p in (site / "_lite" / "files").glob("13_*.ipynb"))
-
-
-def open_from_its_page(driver, url, name):
-    """Follow the page's launcher link; when it was followed (perf_counter), once the
-    notebook's cells are there."""
-    driver.get(url + f"book/{name.removesuffix('.ipynb')}.html")
-    link = driver.find_element(By.CSS_SELECTOR, f'[data-live-notebook="{name}"]')
-    started = time.perf_counter()
-    driver.get(link.get_attribute("href"))
-    WebDriverWait(driver, 120).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
-    return started
 
 
 def run_all(driver, name):
@@ -74,11 +61,11 @@ def visit(site):
         driver.set_script_timeout(60)
         try:
             times = {}
-            started = open_from_its_page(driver, url, FIRST)
+            started = lite_driver.open_from_its_page(driver, url, FIRST)
             stopped = [f"{FIRST}: {e}" for e in run_all(driver, FIRST)]
             times["first verdicts"] = time.perf_counter() - started
             for name in chapters(site):
-                open_from_its_page(driver, url, name)
+                lite_driver.open_from_its_page(driver, url, name)
                 started = time.perf_counter()
                 errors = run_all(driver, name)
                 times[name] = time.perf_counter() - started

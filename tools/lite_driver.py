@@ -42,6 +42,21 @@ return s !== null && s.dataset.status === 'idle' && ![...document.querySelectorA
 """
 
 
+def open_from_its_page(browser, url, name):
+    """Follow the launcher link of notebook ``name``'s page (the book served at ``url``).
+
+    Returns when the link was followed (``time.perf_counter``), once the notebook's cells
+    are on the page; AssertionError if the launcher stays hidden (live.js did not run).
+    """
+    browser.get(url + f"book/{name.removesuffix('.ipynb')}.html")
+    link = browser.find_element(By.CSS_SELECTOR, f'[data-live-notebook="{name}"]')
+    assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
+    followed = time.perf_counter()
+    browser.get(link.get_attribute("href"))
+    WebDriverWait(browser, 120).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
+    return followed
+
+
 def storage(browser, seconds=30):
     """The name of the IndexedDB database that holds the open JupyterLite's files."""
     names = WebDriverWait(browser, seconds, poll_frequency=0.2).until(

@@ -546,15 +546,6 @@ needs_lite = pytest.mark.skipif(
     reason="in make test-live (LIVE_ALL=1), where the book was built with JupyterLite")
 RUN_ALL_S = 300  # at most, per notebook: the kernel's start, rocketlib's install, every cell
 
-def _open_from_its_page(browser, server, name):
-    """The page's launcher link, followed: the notebook open in JupyterLite."""
-    browser.get(server + f"book/{name.removesuffix('.ipynb')}.html")
-    link = browser.find_element(By.CSS_SELECTOR, f'[data-live-notebook="{name}"]')
-    assert link.is_displayed(), "the notebook launcher stays hidden: live.js did not run"
-    browser.get(link.get_attribute("href"))
-    WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-Cell"))
-
-
 def _text(value):
     return value if isinstance(value, str) else "".join(value)
 
@@ -572,7 +563,7 @@ def test_run_all_in_jupyterlite(browser, server, name):
     """Each page's launcher opens its notebook in JupyterLite; Run All runs it with no error."""
     browser.get_log("performance")
     PrefixHandler.requests.clear()
-    _open_from_its_page(browser, server, name)
+    lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")  # no saved copy of an earlier test
     started = time.perf_counter()
     saved, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
@@ -603,7 +594,7 @@ def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
     name = "13_5_restricted_staging.ipynb"
     browser.get_log("performance")
     PrefixHandler.requests.clear()
-    _open_from_its_page(browser, server, name)
+    lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")
     _, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
     assert not errors
@@ -664,7 +655,7 @@ def test_a_saved_copy_of_an_older_version_is_announced_and_kept(browser, server)
     versions = json.loads((LITE / "book-versions.json").read_text())
     browser.get_log("performance")
     PrefixHandler.requests.clear()
-    _open_from_its_page(browser, server, name)
+    lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")
     lite_driver.menu(browser, "File", "Save Notebook")
     saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(
@@ -729,7 +720,7 @@ def test_an_edit_is_kept_over_a_reload_and_the_notebook_downloads(browser, serve
     mark = "# my own note, typed in JupyterLite"
     browser.get_log("performance")  # only this test's requests are checked below
     PrefixHandler.requests.clear()
-    _open_from_its_page(browser, server, name)
+    lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")
     browser.refresh()
     WebDriverWait(browser, 90).until(lambda d: d.find_elements(By.CSS_SELECTOR, ".jp-CodeCell"))
