@@ -45,9 +45,9 @@ def chapters(site):
 
 
 def run_all(driver, name):
-    """Run All; the error outputs where it stopped (none: every cell ran)."""
-    _, errors = lite_driver.run_all(driver, name, lite_driver.storage(driver), RUN_ALL_S)
-    return [f"{e['ename']}: {e['evalue']}" for e in errors]
+    """Run All: (the errors where it stopped (none: every cell ran), when it ended)."""
+    _, errors, ended = lite_driver.run_all(driver, name, lite_driver.storage(driver), RUN_ALL_S)
+    return [f"{e['ename']}: {e['evalue']}" for e in errors], ended
 
 
 def visit(site):
@@ -62,13 +62,14 @@ def visit(site):
         try:
             times = {}
             started = lite_driver.open_from_its_page(driver, url, FIRST)
-            stopped = [f"{FIRST}: {e}" for e in run_all(driver, FIRST)]
-            times["first verdicts"] = time.perf_counter() - started
+            errors, ended = run_all(driver, FIRST)
+            stopped = [f"{FIRST}: {e}" for e in errors]
+            times["first verdicts"] = ended - started
             for name in chapters(site):
                 lite_driver.open_from_its_page(driver, url, name)
                 started = time.perf_counter()
-                errors = run_all(driver, name)
-                times[name] = time.perf_counter() - started
+                errors, ended = run_all(driver, name)
+                times[name] = ended - started
                 if errors:  # Run All stopped there: no time for the whole notebook
                     stopped += [f"{name}: {e}" for e in errors]
                     times[name] = None

@@ -86,33 +86,59 @@ def idle(browser):
     return browser.execute_script(_IDLE)
 
 
+def _newer(browser, store, name, than, seconds):
+    """The saved copy of ``name`` once its ``last_modified`` is not ``than`` (None: not yet)."""
+    try:
+        return WebDriverWait(browser, seconds, poll_frequency=0.5).until(
+            lambda d: (kept := files(d, store, "get", name)) and kept["last_modified"] != than
+            and kept)
+    except TimeoutException:
+        return None
+
+
 def run_all(browser, name, store, seconds, look=10):
-    """Run > Run All Cells, then File > Save: the notebook as run, read back from the browser.
+    """Run > Run All Cells: the notebook as run, read back from what the browser saved.
 
     Cells below the first screen join the page only in idle time (JupyterLab's windowing), so
     the verdict comes from the saved notebook: every code cell run, or the error output where
     Run All stopped (read every ``look`` seconds while the kernel stays busy: a kernel can
-    stay busy after an error). Returns (notebook, error outputs); TimeoutError after
-    ``seconds``.
+    stay busy after an error). Returns (notebook, error outputs, end), ``end`` being the
+    ``time.perf_counter()`` at which the kernel was first seen idle (or the error read);
+    TimeoutError after ``seconds``.
+
+    The saved copy is the page's own autosave where it keeps one newer than the last read
+    (the book saves every few seconds); File > Save Notebook is chosen only where it does not
+    (an older book). The copy is never deleted to see a save land. Before each save JupyterLab
+    checks that no other writer changed the file since its own last save, and asks ("File
+    Changed", a dialog over the menus) where it finds one: a deleted copy, or a save asked for
+    while the autosave's own is under way, can look like one (seen once, in CI).
     """
+    read = (files(browser, store, "get", name) or {}).get("last_modified")  # the copy last read
     menu(browser, "Run", "Run All Cells")
     deadline = time.monotonic() + seconds
+    end = None
     while True:
+        if not idle(browser):  # idle a moment between two cells is not the end
+            end = None
         try:
             WebDriverWait(browser, min(max(deadline - time.monotonic(), 1), look),
                           poll_frequency=0.5).until(idle)
             done = True
+            end = end or time.perf_counter()
         except TimeoutException:
             done = False
             if time.monotonic() > deadline:
                 raise TimeoutError(f"{name}: Run All did not finish within {seconds} s") from None
-        files(browser, store, "delete", name)
-        menu(browser, "File", "Save Notebook")
-        saved = WebDriverWait(browser, 30, poll_frequency=0.2).until(
-            lambda d: files(d, store, "get", name))["content"]
+        kept = _newer(browser, store, name, read, look if done else 0.5)
+        if kept is None:
+            menu(browser, "File", "Save Notebook")
+            kept = _newer(browser, store, name, read, 30)
+            if kept is None:
+                raise TimeoutError(f"{name}: File > Save Notebook saved nothing within 30 s")
+        read, saved = kept["last_modified"], kept["content"]
         code = [c for c in saved["cells"] if c["cell_type"] == "code"]
         errors = [o for c in code for o in c["outputs"] if o["output_type"] == "error"]
         if errors or (done and all(c["execution_count"] for c in code)):
-            return saved, errors
+            return saved, errors, end or time.perf_counter()
         if time.monotonic() > deadline:
             raise TimeoutError(f"{name}: Run All did not finish within {seconds} s")

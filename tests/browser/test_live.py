@@ -566,8 +566,8 @@ def test_run_all_in_jupyterlite(browser, server, name):
     lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")  # no saved copy of an earlier test
     started = time.perf_counter()
-    saved, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
-    elapsed = time.perf_counter() - started
+    saved, errors, ended = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
+    elapsed = ended - started
     assert not errors, "\n".join(f"{e['ename']}: {e['evalue']}" for e in errors)
     streams = "\n".join(_text(o.get("text", "")) for c in saved["cells"]
                         if c["cell_type"] == "code" for o in c["outputs"])
@@ -596,7 +596,7 @@ def test_a_widget_moved_in_jupyterlite_redraws_its_figure(browser, server):
     PrefixHandler.requests.clear()
     lite_driver.open_from_its_page(browser, server, name)
     lite_driver.files(browser, STORAGE, "clear")
-    _, errors = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
+    _, errors, _ = lite_driver.run_all(browser, name, STORAGE, RUN_ALL_S)
     assert not errors
     # scroll down through the windowed notebook until the explorer's controls are on the page
     handles = []
