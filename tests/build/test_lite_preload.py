@@ -2,10 +2,9 @@
 
 book/_ext/live/lite.py gives the Pyodide kernel ``loadPyodideOptions``: the packages its
 worker would otherwise install one by one, and those every notebook's first cell installs
-with rocketlib, and the live figures' standard library (with its bytecode). Each package
-must be one the book ships (a name the shipped lock does not know is skipped with a warning,
-and the kernel, told it is there, never installs it), and the library must be the file the
-live figures use. Run by `make test` after `make book`.
+with rocketlib (its standard library: test_lite_bytecode.py). Each package must be one the
+book ships (a name the shipped lock does not know is skipped with a warning, and the
+kernel, told it is there, never installs it). Run by `make test` after `make book`.
 """
 
 import json
@@ -39,11 +38,3 @@ def test_the_kernel_preloads_its_own_packages_and_rocketlibs_each_one_the_book_s
         assert name in lock, f"{name}: not in the shipped lock"
         assert (LIVE / "pyodide" / lock[name]["file_name"]).is_file(), \
             f"{name}: {lock[name]['file_name']} is not shipped"
-
-
-@needs_lite
-def test_the_kernel_takes_the_live_figures_standard_library_with_its_bytecode():
-    manifest = json.loads((LIVE / "manifest.json").read_text())
-    url = _options()["stdLibURL"]
-    # loadPyodideOptions' URLs are taken relative to _lite/
-    assert (HTML / "_lite" / url).resolve() == (LIVE / manifest["bytecode"]["stdlib"]).resolve()

@@ -25,24 +25,34 @@ only in JupyterLite's log console. Those of the lock it installs one after anoth
 a round of piplite's resolver; given to ``loadPyodide`` instead (:data:`PRELOAD`, with
 what every notebook's first cell installs with rocketlib), they load in one batch as
 Python starts, each checked against the lock's sha256, and the kernel skips its own
-install of them. Python's standard library comes from the live figures' copy
-(``live-stdlib.zip``: each file as Pyodide ships it, with the bytecode of what the
-figures import), so those modules are not compiled again at each start either.
+install of them. Python's standard library comes from ``lite-stdlib.zip``
+(:func:`lite_stdlib`): each file as Pyodide ships it, with the bytecode of what the kernel
+and the notebooks import, of the standard library and of site-packages, so that the reader's
+browser does not compile IPython, numpy, matplotlib and rocketlib at each start. Where Node
+is missing it is the live figures' ``live-stdlib.zip`` (the bytecode of what they import).
 """
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 import shutil
 import subprocess
 import sys
 import tempfile
+import zipfile
 from pathlib import Path
 
 import nbformat
 
-from .runtime import PINS
+from .runtime import CACHE, PINS
+
+HERE = Path(__file__).parent
+# the kernel's own wheels (ipykernel, piplite, pyodide_kernel), as jupyterlite-pyodide-kernel
+# installs them beside its extension, and as the Lite build copies them to the site
+KERNEL_WHEELS = (Path(sys.prefix) / "share" / "jupyter" / "labextensions" / "@jupyterlite"
+                 / "pyodide-kernel-extension" / "static" / "pypi")
 
 VERSION_KEY = "book_version"  # notebook metadata: the book's version of the notebook
 VERSIONS = "book-versions.json"  # notebook file name -> its version, beside the app pages
@@ -149,9 +159,9 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
             (contents / path.name).write_text(
                 json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
         relative = runtime_dir.relative_to(outdir).as_posix()
-        bytecode = json.loads((runtime_dir / "manifest.json").read_text()).get("bytecode")
+        stdlib = lite_stdlib(runtime_dir, sorted(contents.glob("*.ipynb")), wheels)
         (lite_dir / "jupyter-lite.json").write_text(
-            json.dumps(_config(relative, bytecode and bytecode["stdlib"]), indent=1))
+            json.dumps(_config(relative, stdlib), indent=1))
         command = [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir),
                    "--contents", str(contents), "--output-dir", str(target),
                    "--apps", "notebooks", "--apps", "tree", "--no-sourcemaps",
@@ -166,6 +176,74 @@ def build_lite(outdir: Path, notebooks: list[Path], runtime_dir: Path, wheels: l
     _link_icons(target)
     _add_version_check(target, versions)
     return target
+
+
+def imports(notebooks: list[Path]) -> list[str]:
+    """The import statements of the notebooks' code cells (the setup cell's left out), sorted."""
+    found = set()
+    for path in notebooks:
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type != "code" or cell.get("id") == "live-setup":
+                continue
+            try:
+                tree = ast.parse(cell.source)
+            except SyntaxError:  # a magic or a top-level await: its imports compile in the browser
+                continue
+            found |= {ast.unparse(node) for node in ast.walk(tree)  # absolute imports only
+                      if isinstance(node, ast.Import)
+                      or isinstance(node, ast.ImportFrom) and not node.level}
+    return sorted(found)
+
+
+def _contents(wheel: Path) -> str:
+    """A digest of a wheel's files and their bytes, not of its dates (a rebuilt wheel's differ)."""
+    digest = hashlib.sha256()
+    with zipfile.ZipFile(wheel) as z:
+        for info in sorted(z.infolist(), key=lambda i: i.filename):
+            digest.update(info.filename.encode() + b"\0" + z.read(info) + b"\0")
+    return digest.hexdigest()
+
+
+def lite_stdlib(runtime_dir: Path, notebooks: list[Path], wheels: list[str]) -> str | None:
+    """The kernel's standard library with the bytecode of what it imports, built and cached.
+
+    ``lite_bytecode.mjs`` builds it under Pyodide in Node (several seconds) from the shipped
+    Pyodide, the kernel's wheels and the book's (rocketlib's as this edition ships it), and
+    the notebooks' import statements; it is cached under a key of all of those. Returns its
+    path relative to ``runtime_dir``: the live figures' ``live-stdlib.zip`` where Node is
+    missing, None where that is missing too.
+    """
+    runtime_dir = runtime_dir.resolve()
+    kernel = sorted(KERNEL_WHEELS.glob("*.whl"))
+    spec = {"packages": PRELOAD,
+            "wheels": [str(w) for w in kernel if not w.name.startswith("widgetsnbextension-")]
+            + [str(runtime_dir / "wheels" / w) for w in wheels],
+            "imports": imports(notebooks)}
+    digest = hashlib.sha256(json.dumps(
+        [PINS["pyodide"]["files"]["pyodide-lock.json"], spec["packages"], spec["imports"],
+         [_contents(Path(w)) for w in spec["wheels"]]]).encode())
+    for script in ("lite_bytecode.mjs", "lite_sitecustomize.py"):
+        digest.update((HERE / script).read_bytes())
+    cached = CACHE / "lite-bytecode" / digest.hexdigest()[:16] / "lite-stdlib.zip"
+    if not cached.is_file() or cached.is_symlink():
+        if shutil.which("node") is None or not kernel:
+            bytecode = json.loads((runtime_dir / "manifest.json").read_text()).get("bytecode")
+            return bytecode and bytecode["stdlib"]
+        with tempfile.TemporaryDirectory() as tmp:
+            spec_file, built = Path(tmp) / "spec.json", Path(tmp) / cached.name
+            spec_file.write_text(json.dumps({
+                **spec, "pyodide": str(runtime_dir / "pyodide"),
+                "sitecustomize": str(HERE / "lite_sitecustomize.py")}))
+            done = subprocess.run(["node", str(HERE / "lite_bytecode.mjs"), str(spec_file),
+                                   str(built)], capture_output=True, text=True)
+            if done.returncode:
+                raise RuntimeError(f"compiling the JupyterLite kernel's bytecode failed:\n"
+                                   f"{done.stderr[-1500:]}")
+            shutil.rmtree(cached.parent, ignore_errors=True)
+            cached.parent.mkdir(parents=True)
+            shutil.copy2(built, cached)
+    shutil.copy2(cached, runtime_dir / "pyodide" / cached.name)
+    return f"pyodide/{cached.name}"
 
 
 def _add_version_check(target: Path, versions: dict) -> None:
