@@ -37,9 +37,9 @@ pyodide.globals.set("closure", manifest.packages);
 pyodide.globals.set("host_source",
   fs.readFileSync(path.join(path.dirname(fileURLToPath(import.meta.url)), "host.py"), "utf8"));
 pyodide.globals.set("lock", fs.readFileSync(path.join(runtime, "pyodide", "pyodide-lock.json"), "utf8"));
+pyodide.runPython(fs.readFileSync(new URL("pyc_zip.py", import.meta.url), "utf8"));
 const [stdlib, site, used] = pyodide.runPython(`
 import importlib.util, io, json, os, shutil, sys, types, zipfile  # json, types: as host.py
-from importlib._bootstrap_external import _code_to_hash_pyc
 
 folder = importlib.util.find_spec("matplotlib").submodule_search_locations[0]
 if os.path.exists("/tmp/fontlist.json"):
@@ -60,34 +60,10 @@ for live in EXPLORERS.values():  # every figure, both layouts, a move and a refu
         explorer.set(name, "not a number")
         explorer.rgba()
 
-STDLIB = "/lib/python312.zip/"
-SITE = "/lib/python3.12/site-packages/"
-EPOCH = (1980, 1, 1, 0, 0, 0)
-
-
-def entry(name, date_time):
-    info = zipfile.ZipInfo(name, date_time)
-    info.compress_type = zipfile.ZIP_DEFLATED
-    return info
-
-
-def pyc(source, filename):
-    code = compile(source, filename, "exec", dont_inherit=True)
-    return bytes(_code_to_hash_pyc(code, importlib.util.source_hash(source), checked=True))
-
-
-files = sorted({m.__file__ for m in list(sys.modules.values())
-                if (getattr(m, "__file__", None) or "").endswith(".py")})
-imported = {f[len(STDLIB):] for f in files if f.startswith(STDLIB)}
+files = imported_files()
 stdlib, site = io.BytesIO(), io.BytesIO()
-with zipfile.ZipFile(STDLIB.rstrip("/")) as source, \\
-        zipfile.ZipFile(stdlib, "w", zipfile.ZIP_DEFLATED) as target:
-    for info in source.infolist():
-        data = source.read(info)
-        target.writestr(info, data)
-        if info.filename in imported:
-            target.writestr(entry(info.filename[:-3] + ".pyc", info.date_time),
-                            pyc(data, STDLIB + info.filename))
+with zipfile.ZipFile(stdlib, "w", zipfile.ZIP_DEFLATED) as target:
+    write_stdlib(target, files)
 with zipfile.ZipFile(site, "w", zipfile.ZIP_DEFLATED) as target:
     for f in files:
         if f.startswith(SITE):

@@ -222,7 +222,7 @@ def lite_stdlib(runtime_dir: Path, notebooks: list[Path], wheels: list[str]) -> 
     digest = hashlib.sha256(json.dumps(
         [PINS["pyodide"]["files"]["pyodide-lock.json"], spec["packages"], spec["imports"],
          [_contents(Path(w)) for w in spec["wheels"]]]).encode())
-    for script in ("lite_bytecode.mjs", "lite_sitecustomize.py"):
+    for script in ("lite_bytecode.mjs", "pyc_zip.py", "lite_sitecustomize.py"):
         digest.update((HERE / script).read_bytes())
     cached = CACHE / "lite-bytecode" / digest.hexdigest()[:16] / "lite-stdlib.zip"
     if not cached.is_file() or cached.is_symlink():

@@ -32,9 +32,9 @@ for (const wheel of spec.wheels) {
 }
 pyodide.globals.set("imports", spec.imports);
 pyodide.globals.set("sitecustomize", fs.readFileSync(spec.sitecustomize, "utf8"));
+pyodide.runPython(fs.readFileSync(new URL("pyc_zip.py", import.meta.url), "utf8"));
 const zip = pyodide.runPython(`
-import importlib, importlib.util, io, sys, zipfile
-from importlib._bootstrap_external import _code_to_hash_pyc
+import importlib, io, sys, zipfile
 
 importlib.invalidate_caches()
 import pyodide_kernel  # the kernel's start, as JupyterLite's worker does it
@@ -51,34 +51,11 @@ figure = matplotlib.figure.Figure()
 figure.add_subplot().plot([0, 1])
 pyodide_kernel.ipython_shell.display_formatter.format(figure)
 
-STDLIB = "/lib/python312.zip/"
-SITE = "/lib/python3.12/site-packages/"
 FOLDER = "site-bytecode"  # lite_sitecustomize.py's
-
-
-def entry(name, date_time=(1980, 1, 1, 0, 0, 0)):
-    info = zipfile.ZipInfo(name, date_time)
-    info.compress_type = zipfile.ZIP_DEFLATED
-    return info
-
-
-def pyc(source, filename):
-    code = compile(source, filename, "exec", dont_inherit=True)
-    return bytes(_code_to_hash_pyc(code, importlib.util.source_hash(source), checked=True))
-
-
-files = sorted({m.__file__ for m in list(sys.modules.values())
-                if (getattr(m, "__file__", None) or "").endswith(".py")})
-imported = {f[len(STDLIB):] for f in files if f.startswith(STDLIB)}
+files = imported_files()
 target = io.BytesIO()
-with zipfile.ZipFile(STDLIB.rstrip("/")) as source, \\
-        zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
-    for info in source.infolist():
-        data = source.read(info)
-        z.writestr(info, data)
-        if info.filename in imported:
-            z.writestr(entry(info.filename[:-3] + ".pyc", info.date_time),
-                       pyc(data, STDLIB + info.filename))
+with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
+    write_stdlib(z, files)
     z.writestr(entry("sitecustomize.py"), sitecustomize)
     for f in files:  # rocketlib.exercises left out, as from the live figures' bytecode
         if f.startswith(SITE) and not f.startswith(SITE + "rocketlib/exercises/"):

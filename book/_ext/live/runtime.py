@@ -421,7 +421,8 @@ def _bytecode(dest: Path, official: dict) -> dict | None:
         digest.update(official["packages"][key]["sha256"].encode())
     for source in sorted((ROOT / "rocketlib").rglob("*.py")):
         digest.update(source.relative_to(ROOT).as_posix().encode() + source.read_bytes())
-    digest.update((HERE / "bytecode.mjs").read_bytes() + (HERE / "host.py").read_bytes())
+    for script in ("bytecode.mjs", "pyc_zip.py", "host.py"):
+        digest.update((HERE / script).read_bytes())
     cached = CACHE / "bytecode" / digest.hexdigest()[:16]
     files = {"stdlib": "live-stdlib.zip", "site": "live-bytecode.zip"}
     if not all((cached / name).is_file() for name in [*files.values(), "live-packages.json"]):
