@@ -207,7 +207,7 @@ def _contents(wheel: Path) -> str:
 def lite_stdlib(runtime_dir: Path, notebooks: list[Path], wheels: list[str]) -> str | None:
     """The kernel's standard library with the bytecode of what it imports, built and cached.
 
-    ``lite_bytecode.mjs`` builds it under Pyodide in Node (several seconds) from the shipped
+    ``lite_bytecode.mjs`` builds it under Pyodide in Node (about 40 s) from the shipped
     Pyodide, the kernel's wheels and the book's (rocketlib's as this edition ships it), and
     the notebooks' import statements; it is cached under a key of all of those. Returns its
     path relative to ``runtime_dir``: the live figures' ``live-stdlib.zip`` where Node is

@@ -34,7 +34,7 @@ pyodide.globals.set("imports", spec.imports);
 pyodide.globals.set("sitecustomize", fs.readFileSync(spec.sitecustomize, "utf8"));
 pyodide.runPython(fs.readFileSync(new URL("pyc_zip.py", import.meta.url), "utf8"));
 const zip = pyodide.runPython(`
-import importlib, io, sys, zipfile
+import importlib.util, io, sys, zipfile
 
 importlib.invalidate_caches()
 import pyodide_kernel  # the kernel's start, as JupyterLite's worker does it
